@@ -1,6 +1,6 @@
 """E3-like fan: the reduced coupled model against the direct FE solve with no truncation.
 
-Run: ``python benchmarks/e3_reduced_vs_direct.py`` (about a minute). The direct reference
+Run: ``python -m benchmarks.e3_reduced_vs_direct`` (about a minute). The direct reference
 is the full-order rotor restricted exactly to its harmonic +1 content
 (:func:`bladeshaft.fe.direct.harmonic1_rotating_eigen`: every sector DOF, rotating frame,
 the paper's cantilever shaft, prestress, consistent mass); the reduced model uses b of the
@@ -12,10 +12,10 @@ import time
 from pathlib import Path
 
 import numpy as np
+from tests.reference.fe_direct import harmonic1_rotating_eigen
 
 from bladeshaft import Rotor, assemble, fe, natural_modes
 from bladeshaft.fe.cyclic import cyclic_sector, full_annulus
-from bladeshaft.fe.direct import harmonic1_rotating_eigen
 from bladeshaft.fe.geometry import sector_mesh
 from bladeshaft.fe.prestress import sector_prestress
 from bladeshaft.io import load_model

@@ -1,6 +1,6 @@
 """Mesh convergence of the built-in FE model against the references of ``tests/fe``.
 
-Run: ``python benchmarks/fe_convergence.py`` (a few minutes on 2 cores). Prints relative
+Run: ``python -m benchmarks.fe_convergence`` (a few minutes on 2 cores). Prints relative
 errors (FE / reference - 1) for
 
 1. the clamped-free annular plate vs Kirchhoff (ND 0, 1, 2; h/a = 0.025),
@@ -11,33 +11,27 @@ errors (FE / reference - 1) for
 
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 from skfem import MeshHex
+from tests.fe.fe_solid_helpers import cantilever_modes, clamped_x0_dofs, classify
+from tests.fe.test_fe_plate import kirchhoff_lambda
+from tests.fe.test_fe_prestress import TABLE
 from threadpoolctl import threadpool_limits
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "tests" / "fe"))
-
-from fe_solid_helpers import cantilever_modes, clamped_x0_dofs, classify  # noqa: E402
-from test_fe_plate import kirchhoff_lambda  # noqa: E402
-from test_fe_prestress import TABLE  # noqa: E402
-
-from bladeshaft.fe import BladedDiskParams, DiskGeometry, Material, MeshResolution, sector_mesh  # noqa: E402
-from bladeshaft.fe.cyclic import cyclic_sector, solve_harmonic  # noqa: E402
-from bladeshaft.fe.elasticity import (  # noqa: E402
+from bladeshaft.fe import BladedDiskParams, DiskGeometry, Material, MeshResolution, sector_mesh
+from bladeshaft.fe.cyclic import cyclic_sector, solve_harmonic
+from bladeshaft.fe.elasticity import (
     constrained_modes,
     mass_matrix,
     scalar_basis,
     stiffness_matrix,
     vector_basis,
 )
-from bladeshaft.fe.prestress import (  # noqa: E402
+from bladeshaft.fe.prestress import (
     centrifugal_load,
     geometric_stiffness_matrix,
     spin_softening_matrix,

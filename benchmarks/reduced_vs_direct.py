@@ -1,23 +1,18 @@
 """Reduced coupled model vs the direct full-order FE solve: error table against b.
 
-Run from the repository root: ``python benchmarks/reduced_vs_direct.py``. Uses the 3-blade
+Run from the repository root: ``python -m benchmarks.reduced_vs_direct``. Uses the 3-blade
 FE rotor of ``tests/fe/test_reduced_vs_direct.py`` (rotating frame, isotropic cantilever
 shaft, 300 rad/s, prestress included) and prints the largest relative error of the six
 lowest coupled frequencies for b = 1, 2, 4, 6, 8, 16, 32 and all pairs, with the
 consistent and the lumped mass, and the solve times.
 """
 
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
+from tests.test_reduced_vs_direct import model, reduced_rotating
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "fe"))
-
-from test_reduced_vs_direct import model, reduced_rotating  # noqa: E402
-
-from bladeshaft import BladedDisk  # noqa: E402
+from bladeshaft import BladedDisk
 
 
 def main():

@@ -1,6 +1,6 @@
 """Timings of the coupled reduced model on the shipped 24-blade lumped fan.
 
-Run: ``python benchmarks/speed.py``. Prints, per number of disk mode pairs b, the order
+Run: ``python -m benchmarks.speed``. Prints, per number of disk mode pairs b, the order
 of the coupled system, the time of one solve (assembly + eigenproblem + whirl) and of a
 61-speed tracked Campbell sweep, best of 5 repeats in the same run.
 """
@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from bladeshaft import Rotor, Shaft, campbell, load_disk_npz
-from bladeshaft.assembly import assemble, disk_integrals
+from bladeshaft.assembly import assemble
 from bladeshaft.solve import natural_modes, single_threaded_blas
 
 FAN = Path(__file__).resolve().parents[1] / "examples" / "lumped_fan" / "disk.npz"
@@ -29,14 +29,14 @@ def best(fn, repeats=5):
 def main():
     t = time.perf_counter()
     full = load_disk_npz(FAN)
-    disk_integrals(full)
+    _ = full.integrals  # computed once per disk
     print(f"load + integrals of the {full.n_points}-point disk: "
           f"{time.perf_counter() - t:.3f} s (once per disk)")
     speeds = np.linspace(0, 600, 61)
     print(" b  order  one solve [ms]  61-speed Campbell [ms]")
     for b in range(0, full.n_modes + 1):
         rotor = Rotor(full.truncated(b), Shaft.cantilever(5.6e6, 0.889))
-        disk_integrals(rotor.disk)
+        _ = rotor.disk.integrals
 
         def one(rotor=rotor):
             with single_threaded_blas():

@@ -1,33 +1,28 @@
 """Print the measured agreement of every validation-ladder check (physics.md).
 
-Run from the repository root: ``python benchmarks/validation_report.py``. The tests
+Run from the repository root: ``python -m benchmarks.validation_report``. The tests
 assert these figures with tolerances; this prints the numbers themselves.
 """
 
-import sys
-from pathlib import Path
 
 import numpy as np
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-
-from disks import beam_rotor_disk  # noqa: E402
-from reference.beam import rotating_beam_spectral  # noqa: E402
-from reference.full_order import full_order_matrices, rotating_eigenvalues  # noqa: E402
-from test_full_order import (  # noqa: E402
+from tests.disks import beam_rotor_disk, tiny_truss
+from tests.reference.beam import rotating_beam_spectral
+from tests.reference.full_order import full_order_matrices, rotating_eigenvalues
+from tests.test_full_order import (
     _disk,
     _max_mismatch,
     _reduced_in_rotating_frame,
     general_isotropic_shaft,
 )
-from test_limits import _expected_fixed  # noqa: E402
-from test_rigid_rotor import EI, LENGTH, closed_form, rigid_ring  # noqa: E402
-from test_rotating_beam import PUBLISHED_HUB0, _rotating_frequencies  # noqa: E402
+from tests.test_limits import _expected_fixed
+from tests.test_rigid_rotor import EI, LENGTH, closed_form, rigid_ring
+from tests.test_rotating_beam import PUBLISHED_HUB0, _rotating_frequencies
 
-from bladeshaft import lumped  # noqa: E402
-from bladeshaft.assembly import assemble  # noqa: E402
-from bladeshaft.model import Rotor, Shaft, cantilever_stiffness  # noqa: E402
-from bladeshaft.solve import natural_modes  # noqa: E402
+from bladeshaft import truss as lumped
+from bladeshaft.assembly import assemble
+from bladeshaft.model import Rotor, Shaft, cantilever_stiffness
+from bladeshaft.solve import natural_modes
 
 
 def ladder1():
@@ -58,7 +53,7 @@ def ladder2():
 def ladder3():
     print("3. reduced (all ND=1 pairs) vs full-order rotating-frame solve, max rel. error:")
     for n_blades, n_free in ((3, 2), (5, 3)):
-        truss = lumped.tiny_truss(n_blades, n_free)
+        truss = tiny_truss(n_blades, n_free)
         for name, k in (("cantilever", cantilever_stiffness(2.0e4, 0.6)),
                         ("general isotropic", general_isotropic_shaft())):
             for geometric in (False, True):

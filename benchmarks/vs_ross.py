@@ -1,13 +1,13 @@
 """bladeshaft vs ROSS: rigid disk on a nearly massless cantilever shaft, accuracy and speed.
 
-Run: ``/tmp/rossvenv313/bin/python benchmarks/vs_ross.py`` (about half a minute).
-
 ROSS (PyPI ``ross-rotordynamics`` 3.x) is not a bladeshaft dependency. Its 3.x releases
-declare ``Requires-Python >= 3.13``, so it gets its own venv::
+declare ``Requires-Python >= 3.13``, so it gets a virtual environment of its own; from the
+repository root, with any Python 3.13 or newer as ``python3.13``::
 
-    /root/.pyenv/versions/3.13.0/bin/python -m venv /tmp/rossvenv313
-    /tmp/rossvenv313/bin/pip install ross-rotordynamics threadpoolctl
-    /tmp/rossvenv313/bin/pip install -e /work/main
+    python3.13 -m venv .venv-ross
+    .venv-ross/bin/pip install "ross-rotordynamics==3.1.0" threadpoolctl
+    .venv-ross/bin/pip install -e .
+    .venv-ross/bin/python -m benchmarks.vs_ross      # about half a minute
 
 The one case both codes model: a rigid disk (m, Ip, Id about its center) at the tip of a
 uniform massless Euler-Bernoulli cantilever. Both are compared with the closed form

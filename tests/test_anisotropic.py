@@ -10,12 +10,13 @@ fixed-frame system: an independent check of the frame change with anisotropy.
 import numpy as np
 import pytest
 import scipy.linalg as sla
-from disks import beam_rotor_disk
 from scipy.integrate import solve_ivp
 
-from bladeshaft.assembly import assemble, disk_integrals
-from bladeshaft.model import Rotor, Shaft, pair_rotation
+from bladeshaft.assembly import assemble
+from bladeshaft.model import Rotor, Shaft
 from bladeshaft.solve import natural_modes
+from bladeshaft.symmetry import pair_rotation
+from tests.disks import beam_rotor_disk
 
 OMEGA = 9.0
 
@@ -38,7 +39,7 @@ def test_floquet_multipliers_match_fixed_frame_eigenvalues(disk):
     sol = natural_modes(assemble(rotor, OMEGA))
     lam = np.r_[sol.eigenvalues, sol.eigenvalues.conj()]
 
-    ints = disk_integrals(disk)
+    ints = disk.integrals
     n = ints.mass.shape[0]
     j = pair_rotation(n // 2)
     k_disk = ints.elastic + OMEGA**2 * (ints.softening + ints.strips)

@@ -4,10 +4,10 @@ import json
 
 import numpy as np
 import pytest
-from disks import beam_rotor_disk
 
 from bladeshaft.cli import main
 from bladeshaft.io import save_disk_npz
+from tests.disks import beam_rotor_disk
 
 
 @pytest.fixture()

@@ -4,10 +4,9 @@ from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
-from disks import beam_rotor_disk
 
 from bladeshaft import BladedDisk, Rotor, Shaft, assemble, load_disk_npz, natural_modes
-from bladeshaft.assembly import disk_integrals
+from tests.disks import beam_rotor_disk
 
 FAN = Path(__file__).parents[1] / "examples" / "lumped_fan" / "disk.npz"
 
@@ -22,7 +21,7 @@ def _with_mass_matrix(disk, mass_matrix):
 def test_diagonal_mass_matrix_reproduces_the_lumped_model():
     lumped = load_disk_npz(FAN)
     diag = _with_mass_matrix(lumped, sp.diags_array(lumped.mass, format="csr"))
-    a, b = disk_integrals(lumped), disk_integrals(diag)
+    a, b = lumped.integrals, diag.integrals
     for name in ("mass", "gyroscopic", "softening", "geometric", "strips"):
         x, y = getattr(a, name), getattr(b, name)
         np.testing.assert_allclose(y, x, rtol=0, atol=1e-12 * np.abs(x).max(), err_msg=name)

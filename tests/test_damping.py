@@ -15,7 +15,6 @@ import pytest
 import scipy.linalg as sla
 
 from bladeshaft import BladedDisk, Rotor, Shaft, assemble, load_disk_npz, natural_modes
-from bladeshaft.assembly import disk_integrals
 
 FAN = Path(__file__).parents[1] / "examples" / "lumped_fan" / "disk.npz"
 
@@ -30,7 +29,7 @@ def damped_rotor():
 
 @pytest.mark.parametrize("omega", [100.0, 300.0, 1200.0])
 def test_rotating_damping_transforms_as_physics_md_says(damped_rotor, omega):
-    ints = disk_integrals(damped_rotor.disk)
+    ints = damped_rotor.disk.integrals
     m = ints.mass
     c = 2 * omega * ints.gyroscopic + ints.rotating_damping
     k = ints.elastic + omega**2 * (ints.softening + ints.geometric)

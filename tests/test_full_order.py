@@ -13,12 +13,13 @@ families, which do not couple with the shaft.
 
 import numpy as np
 import pytest
-from reference.full_order import full_order_matrices, rotating_eigenvalues
 
-from bladeshaft import lumped
+from bladeshaft import truss as lumped
 from bladeshaft.assembly import assemble
 from bladeshaft.model import BladedDisk, Rotor, Shaft, cantilever_stiffness
 from bladeshaft.solve import natural_modes
+from tests.disks import tiny_truss
+from tests.reference.full_order import full_order_matrices, rotating_eigenvalues
 
 
 def _disk(truss, n_pairs, geometric=False):
@@ -60,7 +61,7 @@ CASES = {
 @pytest.mark.parametrize("shaft", sorted(CASES))
 @pytest.mark.parametrize("n_blades, n_free", [(3, 2), (5, 3)])
 def test_reduced_equals_full_order_rotating_frame(n_blades, n_free, shaft, geometric):
-    truss = lumped.tiny_truss(n_blades, n_free)
+    truss = tiny_truss(n_blades, n_free)
     n_pairs = 3 * n_free  # every ND = 1 pair of the model
     disk = _disk(truss, n_pairs, geometric)
     k_shaft = CASES[shaft]()
@@ -76,7 +77,7 @@ def test_reduced_equals_full_order_rotating_frame(n_blades, n_free, shaft, geome
 
 def test_truncated_basis_is_not_exact():
     """Control: dropping pairs loses exactness, so the test above can fail."""
-    truss = lumped.tiny_truss(5, 3)
+    truss = tiny_truss(5, 3)
     disk = _disk(truss, 9).truncated(4)
     k_shaft = cantilever_stiffness(2.0e4, 0.6)
     full = rotating_eigenvalues(*full_order_matrices(truss, 120.0, k_shaft))
@@ -86,7 +87,7 @@ def test_truncated_basis_is_not_exact():
 
 def test_rigid_shaft_rotating_frame_output_matches_full_order():
     """frame = "rotating" on a rigid shaft is the hub-clamped full-order spectrum."""
-    truss = lumped.tiny_truss(4, 2)
+    truss = tiny_truss(4, 2)
     disk = _disk(truss, 6, geometric=True)
     k_sigma = lumped.geometric_stiffness_matrix(truss)
     omega = 80.0

@@ -88,7 +88,7 @@ def test_bad_generator_input(model_path, old, new, message):
 
 
 def test_interference_needs_the_fe_generator(tmp_path):
-    from disks import beam_rotor_disk
+    from tests.disks import beam_rotor_disk
 
     from bladeshaft.io import save_disk_npz
 

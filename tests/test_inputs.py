@@ -4,11 +4,11 @@ import dataclasses
 
 import numpy as np
 import pytest
-from disks import beam_rotor_disk
 
 from bladeshaft.errors import ModelError
 from bladeshaft.io import load_disk_npz, load_model, save_disk_npz
 from bladeshaft.model import BladedDisk, Shaft
+from tests.disks import beam_rotor_disk
 
 
 @pytest.fixture(scope="module")
@@ -95,8 +95,10 @@ def test_zero_modes_is_a_rigid_disk(good):
 
 @pytest.mark.parametrize("stiffness, message", [
     (np.ones((3, 4)), r"shaft.stiffness must have shape 4x4; got \(3, 4\)"),
-    (np.triu(np.ones((4, 4))), r"shaft.stiffness must be symmetric"),
-    (-np.eye(4), r"shaft.stiffness must be positive semi-definite"),
+    (-np.eye(4), r"shaft.stiffness must have a positive semi-definite symmetric part"),
+    ([[1e6, 0, 0, 0], [0, 1e6, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0j]],
+     r"shaft.stiffness must be real"),
+    ([[True] * 4] * 4, r"shaft.stiffness must be an array of float64; got bool"),
 ])
 def test_bad_shaft(stiffness, message):
     with pytest.raises(ModelError, match=message):
@@ -104,7 +106,7 @@ def test_bad_shaft(stiffness, message):
 
 
 def test_bad_cantilever():
-    with pytest.raises(ModelError, match=r"shaft.EI must be a finite number > 0"):
+    with pytest.raises(ModelError, match=r"shaft.EI must be > 0"):
         Shaft.cantilever(-1.0, 0.889)
 
 
@@ -211,10 +213,10 @@ def test_damping_ratio_of_the_wrong_length(good):
 
 
 @pytest.mark.parametrize("line, message", [
-    ('frame = "inertial"', r"analysis.frame must be 'fixed' or 'rotating'"),
+    ('frame = "inertial"', r"analysis.frame must be one of 'fixed', 'rotating'"),
     ('stiffening_source = "fe"', r"analysis.stiffening_source must be"),
     ("coriolis = 1", r"analysis.coriolis must be true or false"),
-    ("engine_orders = [0, 2]", r"analysis.engine_orders must be"),
+    ("engine_orders = [0, 2]", r"analysis.engine_orders\[0\] must be an integer >= 1"),
     ('frame = "rotating"', r"analysis.frame = 'rotating' needs shaft.kind = 'rigid'"),
     ("operating_range_rad_s = [500.0, 300.0]", r"analysis.operating_range_rad_s must be"),
 ])
@@ -226,5 +228,5 @@ def test_bad_analysis_settings(tmp_path, good, line, message):
 
 def test_nan_speed_is_refused(tmp_path, good):
     path = _write_model(tmp_path, good, analysis="speeds_rad_s = [0.0, nan]")
-    with pytest.raises(ModelError, match=r"analysis.speeds_rad_s must be finite"):
+    with pytest.raises(ModelError, match=r"analysis.speeds_rad_s\[1\] must be a finite number"):
         load_model(path)

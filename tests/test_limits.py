@@ -9,11 +9,11 @@ the fixed frame they must appear at ``omega_r + Omega`` (forward) and
 
 import numpy as np
 import pytest
-from disks import beam_rotor_disk
 
 from bladeshaft.assembly import assemble
 from bladeshaft.model import Rotor, Shaft
 from bladeshaft.solve import natural_modes
+from tests.disks import beam_rotor_disk
 
 OMEGA = 7.0  # nondimensional beam units: rad/s with EI = rho A = L = 1
 

@@ -20,8 +20,9 @@ import scipy.linalg
 from scipy.spatial.transform import Rotation
 from threadpoolctl import threadpool_limits
 
-from bladeshaft import lumped
+from bladeshaft import truss as lumped
 from bladeshaft.errors import ModelError
+from tests.disks import tiny_truss
 
 try:
     from reference.full_order import (
@@ -170,7 +171,7 @@ def test_fan_truss_is_rigid_and_free_truss_has_six_rigid_modes():
 
 
 def test_truss_validation_errors():
-    tiny = lumped.tiny_truss(4, 2)
+    tiny = tiny_truss(4, 2)
     nodes = np.array(tiny.nodes)
     nodes[5] += 1e-3
     with pytest.raises(ModelError, match="not cyclic.symmetric"):
@@ -189,7 +190,7 @@ def test_truss_validation_errors():
 # --------------------------------------------------------------------------- ND = 1
 @pytest.mark.parametrize("n_blades,n_free", [(3, 2), (4, 3), (5, 4), (6, 2)])
 def test_tiny_model_has_one_nd1_pair_per_sector_dof(n_blades, n_free):
-    tiny = lumped.tiny_truss(n_blades, n_free)
+    tiny = tiny_truss(n_blades, n_free)
     out = lumped.hub_fixed_modes(tiny, 3 * n_free, method="dense")
     assert out["frequency_hz"].shape == (3 * n_free,)
     with pytest.raises(ModelError, match="only"):
@@ -200,7 +201,7 @@ def test_tiny_model_has_one_nd1_pair_per_sector_dof(n_blades, n_free):
 
 @pytest.mark.parametrize("n_blades,n_free", [(3, 3), (5, 2), (6, 4)])
 def test_nd1_pairs_oriented_mass_orthonormal_eigen(n_blades, n_free):
-    tiny = lumped.tiny_truss(n_blades, n_free)
+    tiny = tiny_truss(n_blades, n_free)
     out = lumped.hub_fixed_modes(tiny, 3 * n_free, method="dense")
     beta = 2 * np.pi / n_blades
     k = truss_stiffness_dense(tiny)
@@ -350,7 +351,7 @@ def test_rotation_convention_matches_scipy_intrinsic_xy():
 
 
 def test_full_order_reference_against_finite_differences_of_exact_energy():
-    tiny = lumped.tiny_truss(3, 2)
+    tiny = tiny_truss(3, 2)
     omega = 150.0
     shaft = cantilever_shaft_4x4(3e4, 0.4)
     m_ref, g_ref, k_ref = full_order_matrices(tiny, omega, shaft)
@@ -410,7 +411,7 @@ def _rigid_rotor_closed_form(truss, ei, ell, omega):
 @pytest.mark.parametrize("omega", [0.0, 300.0])
 def test_full_order_rigid_disk_is_the_closed_form_overhung_rotor(omega):
     ei, ell = 2.0e4, 0.5
-    rigid = lumped.tiny_truss(5, 0)  # no free points: a rigid disk
+    rigid = tiny_truss(5, 0)  # no free points: a rigid disk
     lam = rotating_eigenvalues(*full_order_matrices(rigid, omega,
                                                     cantilever_shaft_4x4(ei, ell)))
     assert np.abs(lam.real).max() < 1e-9 * np.abs(lam).max()
@@ -427,7 +428,7 @@ def test_full_order_stiff_truss_converges_to_the_rigid_rotor():
     ei, ell = 2.0e4, 0.5
     errors = []
     for k in (1e9, 1e10, 1e11):
-        stiff = lumped.tiny_truss(4, 3, spring_stiffness=k)
+        stiff = tiny_truss(4, 3, spring_stiffness=k)
         lam = rotating_eigenvalues(*full_order_matrices(stiff, 0.0,
                                                         cantilever_shaft_4x4(ei, ell)))
         w = np.sort(lam.imag[lam.imag > 0])[:4]
@@ -468,7 +469,7 @@ def test_full_order_point_mass_in_rotating_frame():
 def test_modes_roundtrip_through_the_disk_file(tmp_path):
     from bladeshaft.io import load_disk_npz, save_disk_npz
 
-    tiny = lumped.tiny_truss(4, 2)
+    tiny = tiny_truss(4, 2)
     data = lumped.hub_fixed_modes(tiny, 3, geometric_stiffness=True)
     save_disk_npz(tmp_path / "disk.npz", data)
     disk = load_disk_npz(tmp_path / "disk.npz")

@@ -7,7 +7,8 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from bladeshaft.plot import engine_order_nodal_diameter, interference_diagram  # noqa: E402
+from bladeshaft.plot import interference_diagram
+from bladeshaft.symmetry import engine_order_nodal_diameter  # noqa: E402
 
 
 def test_engine_order_aliasing_zigzag():
@@ -17,13 +18,16 @@ def test_engine_order_aliasing_zigzag():
 
 
 def test_interference_diagram_labels_and_rejects_unknown_keywords():
-    freq = np.array([[50.0, 200.0], [55.0, 210.0], [60.0, 220.0]])
-    ax = interference_diagram(freq, nodal_diameters=[0, 1, 2], n_blades=4, speed_rad_s=300.0,
-                              engine_orders=[1, 2, 3])
+    from bladeshaft.fe import InterferenceDiagram
+
+    freq = np.array([[[50.0, 200.0], [55.0, 210.0], [60.0, 220.0]]])
+    diagram = InterferenceDiagram(speeds_rad_s=np.array([300.0]),
+                                  nodal_diameters=np.array([0, 1, 2]), frequency_hz=freq,
+                                  n_blades=4)
+    ax = interference_diagram(diagram, engine_orders=[1, 2, 3])
     assert "[Hz]" in ax.get_ylabel() and "nodal diameter" in ax.get_xlabel()
     with pytest.raises(TypeError):
-        interference_diagram(freq, nodal_diameters=[0, 1, 2], n_blades=4, speed_rad_s=1.0,
-                             engine_orders=[1], colour="red")
+        interference_diagram(diagram, engine_orders=[1], colour="red")
 
 
 def test_sweeps_plot_by_delegation():

@@ -3,12 +3,11 @@
 References
 ----------
 * Published table (hub radius 0), first and second flapwise modes,
-  ``omega / sqrt(EI / (rho A L^4))`` against ``lambda = Omega sqrt(rho A L^4 / EI)``:
-  Wright, Smith, Thompson & Worley, J. Appl. Mech. 49 (1982) 197-202, Table 1, which agrees
-  with Hodges & Rutkowski, AIAA J. 19 (1981) 1459-1466, to all printed digits.
+  ``omega / sqrt(EI / (rho A L^4))`` against ``lambda = Omega sqrt(rho A L^4 / EI)``
+  (Wright, Smith, Thresher & Wang 1982; :mod:`tests.reference.rotating_beam_table`).
 * Hub radius = blade length: no table was at hand offline; the reference is a
   Chebyshev-collocation solve of the continuous rotating-beam equation
-  (``reference/beam.py``), which reproduces the published hub-radius-0 table to 2e-5.
+  (:mod:`tests.reference.beam`), which reproduces the published hub-radius-0 table to 2e-5.
 
 The reduced model uses b = 6 hub-fixed lumped-beam modes (60 elements) on a 3-blade
 rotor with a rigid shaft; flapwise motion has no Coriolis or spin-softening term, so only
@@ -17,24 +16,15 @@ the strip stiffening acts.
 
 import numpy as np
 import pytest
-from disks import beam_rotor_disk
-from reference.beam import rotating_beam_spectral
 
 from bladeshaft.assembly import assemble
 from bladeshaft.model import Rotor, Shaft
 from bladeshaft.solve import natural_modes
+from tests.disks import beam_rotor_disk
+from tests.reference.beam import rotating_beam_spectral
+from tests.reference.rotating_beam_table import WRIGHT_1982_HUB0
 
-# lambda: (mode 1, mode 2), Wright et al. 1982 Table 1 (hub radius 0)
-PUBLISHED_HUB0 = {
-    0: (3.5160, 22.0345),
-    1: (3.6817, 22.1810),
-    2: (4.1373, 22.6149),
-    4: (5.5850, 24.2733),
-    6: (7.3604, 26.8091),
-    8: (9.2568, 29.9954),
-    10: (11.2023, 33.6404),
-    12: (13.1702, 37.6031),
-}
+PUBLISHED_HUB0 = WRIGHT_1982_HUB0
 
 
 def _rotating_frequencies(disk, lam):
@@ -83,7 +73,8 @@ def test_strip_masses_scale_the_tension():
     the stiffening doubles (the tension is linear in the outboard mass)."""
     import dataclasses
 
-    from bladeshaft.assembly import strip_stiffness
+    def strip_stiffness(d):
+        return d.integrals.strips[4:, 4:]
 
     disk = beam_rotor_disk(hub_radius=1.0, n_elements=10, n_modes=3)
     same = disk.mass[disk.radial_strips]

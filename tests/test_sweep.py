@@ -4,13 +4,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from disks import beam_rotor_disk
 
-from bladeshaft.assembly import assemble, disk_integrals
+from bladeshaft.assembly import assemble
 from bladeshaft.io import load_disk_npz
 from bladeshaft.model import Rotor, Shaft
+from bladeshaft.resonance import resonances
 from bladeshaft.solve import natural_modes
-from bladeshaft.sweep import campbell, resonances, stiffness_sweep
+from bladeshaft.sweep import campbell, stiffness_sweep
+from tests.disks import beam_rotor_disk
 
 FAN = Path(__file__).parents[1] / "examples" / "lumped_fan" / "disk.npz"
 
@@ -62,7 +63,7 @@ def test_coriolis_switch_gives_plus_minus_speed_exactly_on_a_rigid_shaft():
 
     disk = beam_rotor_disk(n_blades=3, n_elements=10, n_modes=2, hub_radius=0.2)
     omega = 5.0
-    ints = disk_integrals(disk)
+    ints = disk.integrals
     k_r = ints.elastic + omega**2 * (ints.softening + ints.strips)
     w_r = np.sqrt(sla.eigvalsh(k_r[4:, 4:], ints.mass[4:, 4:]))[::2]
     fixed = natural_modes(assemble(Rotor(disk, Shaft.rigid()), omega, coriolis=False))
@@ -89,7 +90,7 @@ def test_stiffening_switch_removes_only_the_strip_term():
     on, off = (assemble(rotor, 5.0, centrifugal_stiffening=c, frame="rotating")
                for c in (True, False))
     np.testing.assert_allclose(on.stiffness - off.stiffness,
-                               25.0 * disk_integrals(disk).strips[4:, 4:], rtol=1e-12)
+                               25.0 * disk.integrals.strips[4:, 4:], rtol=1e-12)
 
 
 def test_stiffness_sweep_tends_to_the_rigid_shaft_frequencies():
@@ -105,7 +106,7 @@ def test_modal_convergence_rows_are_truncated_rigid_shaft_solves():
     from bladeshaft.sweep import modal_convergence
 
     disk = load_disk_npz(FAN).truncated(3)
-    table = modal_convergence(disk, 400.0)
+    table = modal_convergence(disk, 400.0).frequency_hz
     assert table.shape == (3, 6)
     for n in (1, 2, 3):
         sol = natural_modes(assemble(Rotor(disk.truncated(n), Shaft.rigid()), 400.0,
@@ -130,7 +131,7 @@ def test_truncated_disk_matrices_are_those_of_a_disk_built_with_fewer_modes():
 
 
 def test_interference_margins_follow_the_aliasing_zigzag():
-    from bladeshaft.sweep import interference_margins
+    from bladeshaft.resonance import interference_margins
 
     # N = 6: orders 1, 5, 7 excite ND 1; order 3 excites ND 3; families at 100 and 300 Hz
     freq = np.array([[100.0, 300.0]] * 4)  # ND 0..3

@@ -9,22 +9,30 @@ The physics core reads like the problem::
     sweep = campbell(rotor, speeds_rad_s=range(0, 601, 10))
     sweep.frequency_hz, sweep.whirl, sweep.growth_rate_1_s   # (speeds, modes)
 
-Modules: ``model`` (disk, shaft, rotor), ``assembly`` (M, C, K), ``solve`` (complex
-modes, whirl), ``sweep`` (Campbell and stiffness sweeps, tracking, resonances),
-``lumped`` and ``fe`` (disk-model front ends), ``io`` (files), ``plot`` (figures),
-``cli`` (command line). SI units throughout.
+Layers, each importing only those below it (SI units throughout):
+
+- core: ``symmetry`` (rotations, sector shift, pair rotation, aliasing), ``integrals``
+  (a disk's rotating-frame integrals), ``disk`` (the bladed disk's modal model), ``model``
+  (shaft support, rotor), ``assembly`` (M, C, K and their speed polynomials), ``solve``
+  (complex modes, whirl, stability), ``sweep`` (Campbell and stiffness sweeps, tracking),
+  ``resonance`` (engine-order crossings, interference margins);
+- disk front ends: ``truss`` (lumped trusses), ``fe`` (the built-in FE bladed disk);
+- application: ``io`` (model file, disk.npz, results), ``analysis`` (the main job's steps),
+  ``plot`` (every figure), ``cli`` (command line).
 """
 
 from .assembly import Matrices, assemble
-from .errors import BladeshaftWarning, ModelError
+from .errors import BladeshaftError, BladeshaftWarning, ModelError, SolverError
 from .io import load_disk_npz, load_model, save_disk_npz
 from .model import HUB_DOFS, BladedDisk, Rotor, Shaft
+from .resonance import Resonance, resonances
 from .solve import ModalSolution, natural_modes
-from .sweep import Resonance, Sweep, campbell, resonances, stiffness_sweep
+from .sweep import Sweep, campbell, stiffness_sweep
 
 __all__ = [
     "HUB_DOFS",
     "BladedDisk",
+    "BladeshaftError",
     "BladeshaftWarning",
     "Matrices",
     "ModalSolution",
@@ -32,6 +40,7 @@ __all__ = [
     "Resonance",
     "Rotor",
     "Shaft",
+    "SolverError",
     "Sweep",
     "assemble",
     "campbell",

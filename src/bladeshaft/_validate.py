@@ -1,10 +1,26 @@
-"""One validator for array inputs: every error names the field and what is expected."""
+"""One validation vocabulary: every error names the field and what is expected.
+
+``as_array`` for arrays, ``as_float``, ``as_int``, ``as_bool`` and ``as_choice`` for
+scalars, ``as_strips`` for strip index tables. Python's ``bool`` is an ``int``: these
+helpers tell them apart, so ``true`` is never taken as 1 (N/m, kg, ...) and ``1`` never as
+``true``.
+"""
 
 from __future__ import annotations
+
+import math
+from collections.abc import Sequence
 
 import numpy as np
 
 from .errors import ModelError
+
+__all__ = ["as_array", "as_float", "as_positive_float", "as_int", "as_bool", "as_choice",
+           "as_strips", "readonly"]
+
+
+def _is_bool(value) -> bool:
+    return isinstance(value, bool | np.bool_)
 
 
 def as_array(
@@ -20,12 +36,29 @@ def as_array(
 ) -> np.ndarray:
     """Return ``value`` as a read-only copy, or raise :class:`ModelError`.
 
-    ``shape`` entries of ``None`` accept any length on that axis.
+    ``shape`` entries of ``None`` accept any length on that axis. The input's own type is
+    checked before conversion: booleans, complex numbers, strings and (for an integer
+    ``dtype``) non-integral values are refused, never cast.
     """
+    want = np.dtype(dtype)
     try:
-        arr = np.array(value, dtype=dtype, copy=True)
-    except (TypeError, ValueError) as exc:
-        raise ModelError(f"{name} must be an array of {np.dtype(dtype).name}; {exc}") from None
+        raw = np.asarray(value)
+        if raw.dtype == object:  # ragged or mixed: let numpy try the wanted type
+            raw = np.array(value, dtype=want)
+    except (TypeError, ValueError, OverflowError, RecursionError) as exc:
+        raise ModelError(f"{name} must be an array of {want.name}; {exc}") from None
+    kind = raw.dtype.kind
+    if kind in "bUSVOMm" and kind != want.kind:
+        raise ModelError(f"{name} must be an array of {want.name}; got {raw.dtype} values")
+    if kind == "c" and want.kind != "c":
+        raise ModelError(f"{name} must be real; got complex values")
+    if want.kind in "iu" and kind == "f":
+        if not np.all(np.isfinite(raw)) or np.any(raw != np.round(raw)):
+            raise ModelError(f"{name} must hold integers; got non-integral values")
+    try:
+        arr = np.array(raw, dtype=want, copy=True)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise ModelError(f"{name} must be an array of {want.name}; {exc}") from None
     if shape is not None:
         ok = arr.ndim == len(shape) and all(
             want is None or want == got for want, got in zip(shape, arr.shape, strict=False)
@@ -54,15 +87,60 @@ def as_array(
     return arr
 
 
+def as_float(value, *, name: str, positive: bool = False, nonnegative: bool = False,
+             minimum: float | None = None, maximum: float | None = None) -> float:
+    """A finite real scalar (not a boolean), optionally signed or bounded (inclusive)."""
+    if _is_bool(value) or not isinstance(value, int | float | np.integer | np.floating):
+        raise ModelError(f"{name} must be a number; got {value!r}")
+    out = float(value)
+    if not math.isfinite(out):
+        raise ModelError(f"{name} must be a finite number; got {value!r}")
+    if positive and out <= 0:
+        raise ModelError(f"{name} must be > 0; got {value!r}")
+    if nonnegative and out < 0:
+        raise ModelError(f"{name} must be >= 0; got {value!r}")
+    if minimum is not None and out < minimum:
+        raise ModelError(f"{name} must be >= {minimum:g}; got {value!r}")
+    if maximum is not None and out > maximum:
+        raise ModelError(f"{name} must be <= {maximum:g}; got {value!r}")
+    return out
+
+
 def as_positive_float(value, *, name: str) -> float:
     """A finite, strictly positive scalar."""
-    try:
-        out = float(value)
-    except (TypeError, ValueError):
-        raise ModelError(f"{name} must be a number; got {value!r}") from None
-    if not np.isfinite(out) or out <= 0:
-        raise ModelError(f"{name} must be a finite number > 0; got {value!r}")
+    return as_float(value, name=name, positive=True)
+
+
+def as_int(value, *, name: str, minimum: int | None = None,
+           maximum: int | None = None) -> int:
+    """An integer (Python or numpy, not a boolean), optionally bounded (inclusive)."""
+    if _is_bool(value) or not isinstance(value, int | np.integer):
+        raise ModelError(f"{name} must be an integer; got {value!r}")
+    out = int(value)
+    if minimum is not None and out < minimum or maximum is not None and out > maximum:
+        if maximum is None:
+            want = f">= {minimum}"
+        elif minimum is None:
+            want = f"<= {maximum}"
+        else:
+            want = f"in {minimum} ... {maximum}"
+        raise ModelError(f"{name} must be an integer {want}; got {value!r}")
     return out
+
+
+def as_bool(value, *, name: str) -> bool:
+    """``True`` or ``False`` (not 0 / 1)."""
+    if not _is_bool(value):
+        raise ModelError(f"{name} must be true or false; got {value!r}")
+    return bool(value)
+
+
+def as_choice(value, *, name: str, choices: Sequence[str]) -> str:
+    """One of ``choices`` (the module constant that defines them, e.g. ``FRAMES``)."""
+    if not isinstance(value, str) or value not in choices:
+        allowed = ", ".join(repr(c) for c in choices)
+        raise ModelError(f"{name} must be one of {allowed}; got {value!r}")
+    return value
 
 
 def readonly(value) -> np.ndarray:

@@ -1,10 +1,35 @@
-"""Complex modes of ``M x'' + C x' + K x = 0``: frequencies, growth rates, whirl.
+"""Complex modes of ``M x'' + C x' + K x = 0``: frequencies, growth rates, whirl, stability.
 
-Selection policy (explicit, see :func:`natural_modes`): of the ``2n`` eigenvalues of a
-first-order form, each mode is the member with ``Im(lambda) > 0`` of a conjugate pair; the
-real eigenvalues (divergence, overdamping) are paired off from the largest down, so every
-solve returns exactly ``n`` modes, and a real root reports frequency 0 with its growth
-rate. A positive growth rate ``Re(lambda)`` [1/s] is an instability.
+Two solvers, chosen per point (``method="auto"``) or forced:
+
+``"gyroscopic"``
+    For a conservative gyroscopic system (``C`` skew, ``K`` symmetric positive definite):
+    the skew-symmetric first-order form is solved as a Hermitian problem, so frequencies
+    are real by construction and growth rates exactly 0 (such a system is stable).
+``"general"``
+    Any damping, circulatory (cross-coupled, rotating-damping) terms, divergence: the
+    companion linearization of the quadratic eigenproblem, after scaling the coordinates to
+    a unit mass diagonal, reducing to a standard problem through the Cholesky factor of
+    ``M`` and scaling the eigenvalue by ``gamma = sqrt(||K|| / ||M||)`` (Fan, Lin & Van
+    Dooren, SIAM J. Matrix Anal. Appl. 26, 2004), which makes the linearization backward
+    stable for the quadratic problem. LAPACK's ``geev`` solves it.
+
+Stability: a growth rate is only as exact as the solve. For the general solver each mode
+carries an error bound (:attr:`ModalSolution.growth_rate_tolerance_1_s`) from first-order
+perturbation theory: a backward-stable eigensolver returns the exact eigenvalues of
+``A + E`` with ``||E|| <= c eps ||A||``, and an eigenvalue moves by at most
+``kappa_i ||E||`` with ``kappa_i = ||x_i|| ||y_i|| / |y_i^H x_i|`` its condition number
+(right and left eigenvectors ``x_i``, ``y_i``, taken from the inverse of the eigenvector
+matrix). A mode is **unstable** when ``Re(lambda) > STABILITY_SAFETY * 2n eps ||A||_F
+kappa_i`` (in the unscaled units), i.e. when it grows by more than the solve can be wrong.
+Round-off of a stable mode can then never read as an instability, and a real instability
+(growth rates far above ``1e-9 |lambda|`` for internal damping or cross-coupled bearings)
+is still flagged.
+
+Selection policy (explicit): of the ``2n`` eigenvalues, each mode is the member with
+``Im(lambda) > 0`` of a conjugate pair; real eigenvalues (divergence, overdamping) are
+paired off from the largest down, so every solve returns exactly ``n`` modes, and a real
+root reports frequency 0 with its growth rate.
 """
 
 from __future__ import annotations
@@ -13,27 +38,33 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 from threadpoolctl import threadpool_limits
 
+from ._validate import as_choice
 from .assembly import Matrices
-from .model import pair_rotation
+from .errors import SolverError
+from .symmetry import pair_rotation
 
-__all__ = ["ModalSolution", "natural_modes", "forward_fraction", "STABILITY_TOLERANCE",
-           "is_unstable"]
+__all__ = ["METHODS", "STABILITY_SAFETY", "ModalSolution", "natural_modes", "solve_batch",
+           "forward_fraction", "single_threaded_blas"]
 
-STABILITY_TOLERANCE = 1e-9
-"""A mode is unstable when ``Re(lambda) > STABILITY_TOLERANCE * |lambda|``: the
-eigensolver's round-off leaves growth rates of order 1e-13 |lambda| on conservative
-systems, which must not read as instabilities."""
+METHODS = ("auto", "gyroscopic", "general")
+"""Eigen solvers of :func:`natural_modes` (module docstring)."""
 
+STABILITY_SAFETY = 10.0
+"""Safety factor on the first-order error bound of a growth rate (module docstring)."""
+
+_EPS = np.finfo(float).eps
 
 _single_thread_depth = 0
 
 
 @contextmanager
 def single_threaded_blas():
-    """Limit BLAS to one thread; re-entrant, so a sweep pays the switch only once."""
+    """Limit BLAS to one thread; re-entrant, so a sweep pays the switch only once.
+
+    Small dense eigenproblems run far faster on one thread on a busy machine.
+    """
     global _single_thread_depth
     if _single_thread_depth:
         _single_thread_depth += 1
@@ -50,14 +81,14 @@ def single_threaded_blas():
             _single_thread_depth = 0
 
 
-def is_unstable(eigenvalues: np.ndarray) -> np.ndarray:
-    """Boolean mask of the eigenvalues that grow (see :data:`STABILITY_TOLERANCE`)."""
-    return eigenvalues.real > STABILITY_TOLERANCE * np.abs(eigenvalues)
+def _readonly(*arrays):
+    for a in arrays:
+        a.setflags(write=False)
 
 
 @dataclass(frozen=True, eq=False)
 class ModalSolution:
-    """Natural modes at one speed, ascending in frequency.
+    """Natural modes at one speed, ascending in frequency (read-only arrays).
 
     Attributes
     ----------
@@ -69,6 +100,9 @@ class ModalSolution:
     forward_fraction : (n,) array
         Share of the kinetic energy in forward whirl (travelling with the rotation),
         0..1; 1 or 0 exactly on an isotropic support.
+    growth_rate_tolerance_1_s : (n,) array
+        Bound on the round-off error of each growth rate [1/s] (module docstring); 0 from
+        the gyroscopic solver, whose growth rates are exact.
     frame : str
         Frame of the coordinates (``"fixed"`` or ``"rotating"``).
     speed_rad_s : float
@@ -78,9 +112,14 @@ class ModalSolution:
     eigenvalues: np.ndarray
     vectors: np.ndarray
     forward_fraction: np.ndarray
+    growth_rate_tolerance_1_s: np.ndarray
     frame: str
     speed_rad_s: float
     coordinates: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        _readonly(self.eigenvalues, self.vectors, self.forward_fraction,
+                  self.growth_rate_tolerance_1_s)
 
     @property
     def frequency_hz(self) -> np.ndarray:
@@ -89,7 +128,7 @@ class ModalSolution:
 
     @property
     def growth_rate_1_s(self) -> np.ndarray:
-        """``Re(lambda)`` [1/s]; positive means unstable."""
+        """``Re(lambda)`` [1/s]; positive beyond its tolerance means unstable."""
         return self.eigenvalues.real
 
     @property
@@ -99,23 +138,23 @@ class ModalSolution:
 
     @property
     def unstable(self) -> np.ndarray:
-        """Mask of the growing modes (:data:`STABILITY_TOLERANCE`)."""
-        return is_unstable(self.eigenvalues)
+        """Mask of the modes that grow by more than the solve's error bound."""
+        return self.growth_rate_1_s > self.growth_rate_tolerance_1_s
 
 
 def mass_norms2(vectors: np.ndarray, mass: np.ndarray) -> np.ndarray:
-    """``x^H M x`` of every column (one matrix product, not a triple loop)."""
-    return np.sum(vectors.conj() * (mass @ vectors), axis=0).real
+    """``x^H M x`` of every column, for one (n, m) or a stack (K, n, m) of vector sets."""
+    return np.sum(vectors.conj() * (mass @ vectors), axis=-2).real
 
 
 def forward_fraction(vectors: np.ndarray, mass: np.ndarray) -> np.ndarray:
     """Kinetic-energy share of forward whirl of each column of ``vectors``.
 
     On each coordinate pair ``(X_a, X_b)`` the forward part is the projection on
-    ``J = +i`` (``|X_a + i X_b|`` content, physics.md); the share is
-    ``E+ / (E+ + E-)`` with ``E = x^H M x``.
+    ``J = +i`` (``|X_a + i X_b|`` content, theory note); the share is
+    ``E+ / (E+ + E-)`` with ``E = x^H M x``. Works on one set (n, m) or a stack.
     """
-    j = pair_rotation(vectors.shape[0] // 2)
+    j = pair_rotation(vectors.shape[-2] // 2)
     fw = 0.5 * (vectors - 1j * (j @ vectors))  # projection on J = +i
     bw = vectors - fw
     e_fw = mass_norms2(fw, mass)
@@ -124,8 +163,56 @@ def forward_fraction(vectors: np.ndarray, mass: np.ndarray) -> np.ndarray:
     return np.divide(e_fw, total, out=np.full_like(total, 0.5), where=total > 0)
 
 
+@dataclass(frozen=True, eq=False)
+class BatchSolution:
+    """Modes at a stack of points: what :func:`solve_batch` returns.
+
+    Attributes
+    ----------
+    eigenvalues : (K, n) complex array
+    vectors : (K, n_dof, n) complex array (unit mass norm, phase as in ModalSolution)
+    forward_fraction, growth_rate_tolerance_1_s : (K, n) arrays
+    """
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    forward_fraction: np.ndarray
+    growth_rate_tolerance_1_s: np.ndarray
+
+
+def _inv(a: np.ndarray) -> np.ndarray:
+    try:
+        return np.linalg.inv(a)
+    except np.linalg.LinAlgError:
+        raise SolverError("eigen solve: a matrix that must be invertible is singular "
+                          "(a defective eigenvalue, or a coordinate without mass)") from None
+
+
+def _cholesky(a: np.ndarray, what: str) -> np.ndarray:
+    try:
+        return np.linalg.cholesky(0.5 * (a + np.swapaxes(a, -1, -2)))
+    except np.linalg.LinAlgError:
+        raise SolverError(f"eigen solve: the {what} matrix is not positive definite (a "
+                          "coordinate without mass or inertia?)") from None
+
+
+def _conservative_gyroscopic(c: np.ndarray, k: np.ndarray) -> np.ndarray:
+    """Per point: ``C`` skew and ``K`` symmetric positive definite (Hermitian solver)."""
+    def rel_asym(a, sign):
+        scale = np.maximum(np.max(np.abs(a), axis=(-2, -1)), 1e-300)
+        return np.max(np.abs(a + sign * np.swapaxes(a, -1, -2)), axis=(-2, -1)) / scale
+
+    ok = (rel_asym(c, 1.0) <= 1e-12) & (rel_asym(k, -1.0) <= 1e-12)
+    for i in np.flatnonzero(ok):
+        try:
+            np.linalg.cholesky(k[i])
+        except np.linalg.LinAlgError:
+            ok[i] = False
+    return ok
+
+
 def _select(eigenvalues: np.ndarray, n: int) -> np.ndarray:
-    """Indexes of the ``n`` modes among the ``2n`` roots (policy in the module doc)."""
+    """Indexes of the ``n`` modes among one point's ``2n`` roots (module docstring)."""
     scale = max(float(np.max(np.abs(eigenvalues), initial=0.0)), 1.0)
     is_real = np.abs(eigenvalues.imag) <= 1e-10 * scale
     upper = np.flatnonzero(~is_real & (eigenvalues.imag > 0))
@@ -135,90 +222,114 @@ def _select(eigenvalues: np.ndarray, n: int) -> np.ndarray:
     return chosen[np.argsort(eigenvalues[chosen].imag, kind="stable")]
 
 
-def _scaled(matrices: Matrices):
-    """Equilibrate the coordinates (m, rad, modal units) to a unit mass diagonal."""
-    d = 1.0 / np.sqrt(np.diag(matrices.mass))
-    scale = lambda a: d[:, None] * a * d[None, :]  # noqa: E731
-    return d, scale(matrices.mass), scale(matrices.damping), scale(matrices.stiffness)
+def _general(m, c, k):
+    """Companion solve of unit-mass-diagonal stacks; eigenvalues, vectors, error bounds."""
+    n = m.shape[-1]
+    low = _cholesky(m, "mass")
+    low_inv = _inv(low)
+    t = lambda a: low_inv @ a @ np.swapaxes(low_inv, -1, -2)  # noqa: E731
+    kt, ct = t(k), t(c)
+    gamma = np.sqrt(np.maximum(np.linalg.norm(kt, axis=(-2, -1)), 1e-300))[:, None, None]
+    count = m.shape[0]
+    a = np.zeros((count, 2 * n, 2 * n))
+    a[:, :n, n:] = np.eye(n)
+    a[:, n:, :n] = -kt / gamma**2
+    a[:, n:, n:] = -ct / gamma
+    mu, v = np.linalg.eig(a)
+    kappa = np.linalg.norm(v, axis=-2) * np.linalg.norm(_inv(v), axis=-1)
+    bound = (STABILITY_SAFETY * 2 * n * _EPS * np.linalg.norm(a, axis=(-2, -1))[:, None]
+             * kappa * gamma[:, :, 0])
+    lam = mu * gamma[:, :, 0]
+    x = np.swapaxes(low_inv, -1, -2) @ v[:, :n, :]
+    chosen = np.empty((count, n), dtype=np.intp)
+    for i in range(count):
+        chosen[i] = _select(lam[i], n)
+    take = lambda arr: np.take_along_axis(arr, chosen, axis=-1)  # noqa: E731
+    return take(lam), np.take_along_axis(x, chosen[:, None, :], axis=-1), take(bound)
 
 
-def _is_conservative_gyroscopic(c: np.ndarray, k: np.ndarray) -> np.ndarray | None:
-    """Cholesky factor of ``k`` if ``c`` is skew and ``k`` positive definite, else None."""
-    scale = max(float(np.max(np.abs(c), initial=0.0)), 1e-300)
-    if np.max(np.abs(c + c.T), initial=0.0) > 1e-12 * scale:
-        return None
-    try:
-        return sla.cholesky(0.5 * (k + k.T), lower=True)
-    except sla.LinAlgError:
-        return None
+def _gyroscopic(m, g, k):
+    """Hermitian solve of conservative gyroscopic stacks (growth rates exactly 0)."""
+    n = m.shape[-1]
+    count = m.shape[0]
+    zero = np.zeros((count, n, n))
+    a = np.block([[-g, -k], [k, zero]])
+    low = np.block([[_cholesky(m, "mass"), zero], [zero, _cholesky(k, "stiffness")]])
+    low_inv = _inv(low)
+    # L^-1 A L^-T, skew; -i times it is Hermitian with eigenvalues omega (lambda = i omega)
+    skew = low_inv @ a @ np.swapaxes(low_inv, -1, -2)
+    skew = 0.5 * (skew - np.swapaxes(skew, -1, -2))
+    omega, w = np.linalg.eigh(-1j * skew)
+    upper = np.argsort(omega, axis=-1)[:, n:]  # K > 0: exactly n positive frequencies
+    omega = np.take_along_axis(omega, upper, axis=-1)
+    y = np.swapaxes(low_inv, -1, -2).conj() @ np.take_along_axis(w, upper[:, None, :], axis=-1)
+    return 1j * omega, y[:, n:, :], np.zeros((count, n))
+
+
+def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
+                method: str = "auto") -> BatchSolution:
+    """Natural modes of a stack of quadratic eigenproblems, ``(K, n, n)`` each.
+
+    The solver of each point follows ``method`` (module docstring); coordinates are first
+    scaled to a unit mass diagonal and BLAS runs on one thread. A few LAPACK calls on the
+    whole stack, no Python loop per point except the selection of real roots.
+    """
+    as_choice(method, name="method", choices=METHODS)
+    mass, damping, stiffness = (np.asarray(a, dtype=float) for a in (mass, damping, stiffness))
+    count, n, _ = mass.shape
+    diag = np.diagonal(mass, axis1=-2, axis2=-1)
+    if np.any(diag <= 0):
+        raise SolverError("eigen solve: a coordinate has no mass or inertia (zero on the "
+                          "mass diagonal)")
+    d = 1.0 / np.sqrt(diag)
+    scale = lambda a: d[:, :, None] * a * d[:, None, :]  # noqa: E731
+    m, c, k = scale(mass), scale(damping), scale(stiffness)
+    lam = np.empty((count, n), dtype=complex)
+    x = np.empty((count, n, n), dtype=complex)
+    tol = np.empty((count, n))
+    with single_threaded_blas():
+        hermitian = (_conservative_gyroscopic(c, k) if method != "general"
+                     else np.zeros(count, dtype=bool))
+        if method == "gyroscopic" and not np.all(hermitian):
+            raise SolverError("method 'gyroscopic' needs a skew damping matrix and a "
+                              "symmetric positive definite stiffness")
+        for mask, solver in ((hermitian, _gyroscopic), (~hermitian, _general)):
+            if np.any(mask):
+                lam[mask], x[mask], tol[mask] = solver(m[mask], c[mask], k[mask])
+    x = d[:, :, None] * x  # back to physical coordinates
+    norm = np.sqrt(mass_norms2(x, mass))
+    x = x / np.where(norm > 0, norm, 1.0)[:, None, :]
+    big = np.argmax(np.abs(x), axis=-2)
+    phase = np.take_along_axis(x, big[:, None, :], axis=-2)[:, 0, :]
+    x = x * (np.abs(phase) / np.where(phase == 0, 1.0, phase))[:, None, :]
+    return BatchSolution(eigenvalues=lam, vectors=x, forward_fraction=forward_fraction(x, mass),
+                         growth_rate_tolerance_1_s=tol)
 
 
 def natural_modes(matrices: Matrices, *, method: str = "auto") -> ModalSolution:
-    """Solve the quadratic eigenproblem ``(lambda^2 M + lambda C + K) x = 0``.
+    """Solve the quadratic eigenproblem ``(lambda^2 M + lambda C + K) x = 0`` at one point.
 
     Parameters
     ----------
     matrices : Matrices
     method : {"auto", "gyroscopic", "general"}
-        ``"gyroscopic"``: for ``C`` skew (no damping) and ``K`` positive definite, the
-        skew-symmetric first-order form ``[[M, 0], [0, K]] y' = [[-C, -K], [K, 0]] y``
-        solved as a Hermitian problem: frequencies real by construction, growth rates
-        exactly 0 (such a system is stable). ``"general"``: the companion form
-        ``[[0, I], [-K, -C]]`` with LAPACK's nonsymmetric solver (any damping, divergence,
-        flutter). ``"auto"`` (default) takes ``"gyroscopic"`` where it applies, else
-        ``"general"``. Coordinates are first scaled to a unit mass diagonal, and BLAS runs
-        on one thread (much faster on small problems on a busy machine).
+        ``"auto"`` (default) takes the Hermitian gyroscopic solver where it applies (``C``
+        skew, ``K`` symmetric positive definite), else the general one (module docstring).
+
+    Raises
+    ------
+    SolverError
+        If the mass matrix is not positive definite, or ``method="gyroscopic"`` is asked
+        of a system that is not conservative gyroscopic.
     """
-    if method not in ("auto", "gyroscopic", "general"):
-        raise ValueError(f"method must be 'auto', 'gyroscopic' or 'general'; got {method!r}")
-    d, m, c, k = _scaled(matrices)
-    n = m.shape[0]
-    with single_threaded_blas():
-        chol_k = _is_conservative_gyroscopic(c, k) if method != "general" else None
-        if method == "gyroscopic" and chol_k is None:
-            raise ValueError("method 'gyroscopic' needs a skew damping matrix and a positive "
-                             "definite stiffness")
-        if chol_k is not None:
-            lam, x = _gyroscopic(m, c, chol_k)
-        else:
-            lam, x = _general(m, c, k)
-    x = d[:, None] * x  # back to physical coordinates
-    mass = matrices.mass
-    norm = np.sqrt(mass_norms2(x, mass))
-    x = x / np.where(norm > 0, norm, 1.0)
-    big = np.argmax(np.abs(x), axis=0)
-    phase = x[big, np.arange(n)]
-    x = x * (np.abs(phase) / np.where(phase == 0, 1.0, phase))
+    sol = solve_batch(matrices.mass[None], matrices.damping[None], matrices.stiffness[None],
+                      method=method)
     return ModalSolution(
-        eigenvalues=lam,
-        vectors=x,
-        forward_fraction=forward_fraction(x, mass),
+        eigenvalues=sol.eigenvalues[0],
+        vectors=sol.vectors[0],
+        forward_fraction=sol.forward_fraction[0],
+        growth_rate_tolerance_1_s=sol.growth_rate_tolerance_1_s[0],
         frame=matrices.frame,
         speed_rad_s=matrices.speed_rad_s,
         coordinates=matrices.coordinates,
     )
-
-
-def _general(m, c, k):
-    n = m.shape[0]
-    eye, zero = np.eye(n), np.zeros((n, n))
-    a = np.block([[zero, eye], [-k, -c]])
-    b = np.block([[eye, zero], [zero, m]])
-    w, v = sla.eig(a, b)
-    chosen = _select(w, n)
-    return w[chosen], v[:n, chosen]
-
-
-def _gyroscopic(m, g, chol_k):
-    n = m.shape[0]
-    chol_m = sla.cholesky(0.5 * (m + m.T), lower=True)
-    zero = np.zeros((n, n))
-    a = np.block([[-g, -chol_k @ chol_k.T], [chol_k @ chol_k.T, zero]])
-    low = np.block([[chol_m, zero], [zero, chol_k]])
-    # L^-1 A L^-T, skew; -i times it is Hermitian with eigenvalues omega (lambda = i omega)
-    skew = sla.solve_triangular(low, sla.solve_triangular(low, a.T, lower=True).T, lower=True)
-    skew = 0.5 * (skew - skew.T)
-    omega, w = sla.eigh(-1j * skew)
-    upper = np.argsort(omega)[n:]  # K > 0: exactly n positive frequencies
-    y = sla.solve_triangular(low.T, w[:, upper], lower=False)
-    return 1j * omega[upper], y[n:]

@@ -1,47 +1,52 @@
-"""Sweeps over speed (Campbell diagram) and shaft stiffness, mode tracking, resonances.
+"""Sweeps over speed (Campbell diagram) and shaft stiffness, with mode tracking.
 
-Modes are tracked from one sweep point to the next by eigenvector correlation (the
-mass-weighted modal assurance criterion, optimal one-to-one assignment), never by
-sorting, so a curve keeps its identity through crossings and veerings. Where the
-eigenvalues at a sweep point are repeated (every ND = 1 pair at rest on an isotropic
-support) the eigenvectors are an arbitrary basis of the repeated space; they are
-replaced by the projections of the neighbouring point's vectors on that space first.
+A sweep forms the matrices of every point at once (:class:`~bladeshaft.assembly.
+MatrixPolynomial`), solves the stack (:func:`~bladeshaft.solve.solve_batch`) and tracks the
+modes from one point to the next by eigenvector correlation (the mass-weighted modal
+assurance criterion, optimal one-to-one assignment), never by sorting, so a curve keeps its
+identity through crossings and veerings. Where the eigenvalues at a sweep point are
+repeated (every ND = 1 pair at rest on an isotropic support) the eigenvectors are an
+arbitrary basis of the repeated space; they are replaced by the projections of the
+neighbouring point's vectors on that space first.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ._validate import as_array
-from .assembly import assemble
+from .assembly import coefficients
 from .errors import ModelError
 from .model import BladedDisk, Rotor, Shaft
-from .solve import (
-    ModalSolution,
-    forward_fraction,
-    is_unstable,
-    mass_norms2,
-    natural_modes,
-    single_threaded_blas,
-)
+from .solve import BatchSolution, forward_fraction, mass_norms2, solve_batch
 
-__all__ = ["Sweep", "Resonance", "campbell", "stiffness_sweep", "track", "resonances",
-           "modal_convergence", "InterferenceMargin", "interference_margins"]
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = ["Sweep", "campbell", "stiffness_sweep", "track", "modal_convergence",
+           "ModalConvergence", "REPEATED_TOLERANCE"]
 
 REPEATED_TOLERANCE = 1e-7
 """Relative distance under which two eigenvalues count as repeated for tracking."""
 
 
+def _readonly(*arrays):
+    for a in arrays:
+        a.setflags(write=False)
+
+
 @dataclass(frozen=True, eq=False)
 class Sweep:
-    """Tracked natural modes over a sweep parameter.
+    """Tracked natural modes over a sweep parameter (read-only arrays).
 
     Column ``j`` of every ``(K, n)`` array is one tracked curve ("mode j + 1", numbered by
-    ascending frequency at the first sweep point).
+    ascending frequency at the first sweep point). Whirl and stability belong to the
+    points of a curve: a curve may change whirl through a veering, or lose stability.
 
     Attributes
     ----------
@@ -52,6 +57,10 @@ class Sweep:
     speed_rad_s : (K,) array
         Spin speed at each point [rad/s].
     frequency_hz, growth_rate_1_s, forward_fraction : (K, n) arrays
+        Damped natural frequency [Hz], ``Re(lambda)`` [1/s], forward-whirl share of the
+        kinetic energy [-].
+    growth_rate_tolerance_1_s : (K, n) array
+        Error bound of each growth rate [1/s] (:mod:`bladeshaft.solve`).
     vectors : (K, n_dof, n) complex array
         Tracked eigenvectors (displacement part, unit mass norm).
     frame : str
@@ -64,14 +73,24 @@ class Sweep:
     frequency_hz: np.ndarray
     growth_rate_1_s: np.ndarray
     forward_fraction: np.ndarray
+    growth_rate_tolerance_1_s: np.ndarray
     vectors: np.ndarray
     frame: str
     coordinates: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        _readonly(self.parameter, self.speed_rad_s, self.frequency_hz, self.growth_rate_1_s,
+                  self.forward_fraction, self.growth_rate_tolerance_1_s, self.vectors)
 
     @property
     def whirl(self) -> np.ndarray:
         """(K, n) ``"forward"`` / ``"backward"`` by majority of kinetic energy."""
         return np.where(self.forward_fraction >= 0.5, "forward", "backward")
+
+    @property
+    def unstable(self) -> np.ndarray:
+        """(K, n) mask of the points that grow by more than the solve's error bound."""
+        return self.growth_rate_1_s > self.growth_rate_tolerance_1_s
 
     @property
     def n_modes(self) -> int:
@@ -81,7 +100,28 @@ class Sweep:
         """(K, n) curve indexes sorted by ascending frequency at each sweep point."""
         return np.argsort(self.frequency_hz, axis=1, kind="stable")
 
-    def plot(self, **kwargs):
+    def repeated_over(self, other: Sweep) -> Sweep:
+        """This one-point sweep repeated at every parameter value of ``other``.
+
+        For a quantity that does not depend on the swept parameter (the flexible disk on a
+        rigid shaft does not depend on the shaft stiffness), drawn over ``other``.
+        """
+        if self.parameter.size != 1:
+            raise ModelError("only a one-point sweep can be repeated over another")
+        k = other.parameter.size
+
+        def rep(a):
+            return np.repeat(a, k, axis=0)
+
+        return replace(self, parameter=other.parameter.copy(),
+                       parameter_name=other.parameter_name,
+                       speed_rad_s=rep(self.speed_rad_s), frequency_hz=rep(self.frequency_hz),
+                       growth_rate_1_s=rep(self.growth_rate_1_s),
+                       forward_fraction=rep(self.forward_fraction),
+                       growth_rate_tolerance_1_s=rep(self.growth_rate_tolerance_1_s),
+                       vectors=rep(self.vectors))
+
+    def plot(self, **kwargs) -> Axes:
         """Draw the sweep: :func:`bladeshaft.plot.campbell_diagram` for a speed sweep,
         :func:`bladeshaft.plot.stiffness_diagram` for a stiffness sweep (keywords pass on).
         """
@@ -90,12 +130,6 @@ class Sweep:
         if self.parameter_name == "speed_rad_s":
             return plot.campbell_diagram(self, **kwargs)
         return plot.stiffness_diagram(self, **kwargs)
-
-    @property
-    def unstable(self) -> np.ndarray:
-        """(K, n) mask of growing modes (:data:`bladeshaft.solve.STABILITY_TOLERANCE`)."""
-        omega = 2 * np.pi * self.frequency_hz
-        return is_unstable(self.growth_rate_1_s + 1j * omega)
 
 
 def _m_inner(a: np.ndarray, b: np.ndarray, mass: np.ndarray) -> np.ndarray:
@@ -134,55 +168,59 @@ def _resolve_repeated(sol_vectors, eigenvalues, guide, mass):
     return vectors
 
 
-def track(solutions: Sequence[ModalSolution], mass: np.ndarray):
-    """Permutations that order each solution's modes along continuous curves.
+def track(eigenvalues: np.ndarray, vectors: np.ndarray, mass: np.ndarray):
+    """Permutations that order each point's modes along continuous curves.
 
     Parameters
     ----------
-    solutions : sequence of ModalSolution
-        One per sweep point, in sweep order, with equal numbers of modes.
+    eigenvalues : (K, n) complex array
+        One row per sweep point, in sweep order.
+    vectors : (K, n_dof, n) complex array
+        The eigenvectors of each point.
     mass : (n_dof, n_dof) array
         Mass matrix used to weight the correlation.
 
     Returns
     -------
-    perms : list of (n,) int arrays
-        ``perms[k][j]`` is the index, in ``solutions[k]``, of curve ``j``.
-    tracked : list of (n_dof, n) complex arrays
+    perms : (K, n) int array
+        ``perms[k, j]`` is the index, at point ``k``, of curve ``j``.
+    tracked : (K, n_dof, n) complex array
         The vectors in curve order, repeated blocks resolved.
     """
-    vecs = [s.vectors for s in solutions]
-    k_last = len(vecs) - 1
-    if k_last >= 1:
-        vecs[0] = _resolve_repeated(vecs[0], solutions[0].eigenvalues, vecs[1], mass)
-    perms = [np.arange(vecs[0].shape[1])]
-    tracked = [vecs[0]]
-    for k in range(1, k_last + 1):
-        guide = tracked[-1]
-        current = _resolve_repeated(vecs[k], solutions[k].eigenvalues, guide, mass)
-        mac = _mac(guide, current, mass)
-        rows, cols = linear_sum_assignment(-mac)
-        perm = cols[np.argsort(rows)]
-        perms.append(perm)
-        tracked.append(current[:, perm])
+    count = eigenvalues.shape[0]
+    perms = np.empty(eigenvalues.shape, dtype=np.intp)
+    tracked = np.empty_like(vectors)
+    first = vectors[0]
+    if count >= 2:
+        first = _resolve_repeated(first, eigenvalues[0], vectors[1], mass)
+    perms[0] = np.arange(eigenvalues.shape[1])
+    tracked[0] = first
+    for k in range(1, count):
+        guide = tracked[k - 1]
+        current = _resolve_repeated(vectors[k], eigenvalues[k], guide, mass)
+        rows, cols = linear_sum_assignment(-_mac(guide, current, mass))
+        perms[k] = cols[np.argsort(rows)]
+        tracked[k] = current[:, perms[k]]
     return perms, tracked
 
 
-def _sweep(solutions, parameter, parameter_name, mass) -> Sweep:
-    perms, tracked = track(solutions, mass)
-    lam = np.array([s.eigenvalues[p] for s, p in zip(solutions, perms, strict=True)])
-    # recomputed from the tracked vectors: in a repeated block they define the whirl
-    ff = np.array([forward_fraction(v, mass) for v in tracked])
+def _sweep(sol: BatchSolution, parameter, parameter_name, speeds, mass, frame,
+           coordinates) -> Sweep:
+    perms, tracked = track(sol.eigenvalues, sol.vectors, mass)
+    take = lambda a: np.take_along_axis(a, perms, axis=1)  # noqa: E731
+    lam = take(sol.eigenvalues)
     return Sweep(
-        parameter=np.asarray(parameter, dtype=float),
+        parameter=np.array(parameter, dtype=float),
         parameter_name=parameter_name,
-        speed_rad_s=np.array([s.speed_rad_s for s in solutions]),
+        speed_rad_s=np.array(speeds, dtype=float),
         frequency_hz=lam.imag / (2 * np.pi),
         growth_rate_1_s=lam.real,
-        forward_fraction=ff,
-        vectors=np.array(tracked),
-        frame=solutions[0].frame,
-        coordinates=solutions[0].coordinates,
+        # from the tracked vectors: in a repeated block they define the whirl
+        forward_fraction=forward_fraction(tracked, mass),
+        growth_rate_tolerance_1_s=take(sol.growth_rate_tolerance_1_s),
+        vectors=tracked,
+        frame=frame,
+        coordinates=coordinates,
     )
 
 
@@ -210,20 +248,17 @@ def campbell(
     speeds_rad_s : sequence of float
         Strictly increasing spin speeds [rad/s].
     progress : callable, optional
-        ``progress(done, total)`` after each solve.
+        ``progress(done, total)`` once the stack is solved.
     **assembly_options
         ``frame``, ``coriolis``, ``centrifugal_stiffening``, ``stiffening_source`` of
         :func:`bladeshaft.assembly.assemble`.
     """
     speeds = _increasing(speeds_rad_s, "speeds_rad_s")
-    solutions = []
-    with single_threaded_blas():
-        for i, omega in enumerate(speeds):
-            mats = assemble(rotor, omega, **assembly_options)
-            solutions.append(natural_modes(mats))
-            if progress is not None:
-                progress(i + 1, speeds.size)
-        return _sweep(solutions, speeds, "speed_rad_s", mats.mass)
+    poly = coefficients(rotor, **assembly_options)
+    sol = solve_batch(*poly.batch(speeds))
+    if progress is not None:
+        progress(speeds.size, speeds.size)
+    return _sweep(sol, speeds, "speed_rad_s", speeds, poly.mass, poly.frame, poly.coordinates)
 
 
 def stiffness_sweep(
@@ -244,153 +279,55 @@ def stiffness_sweep(
     factors = _increasing(scales, "stiffness scale")
     if np.any(factors <= 0):
         raise ModelError("stiffness scale values must be > 0")
-    solutions = []
-    with single_threaded_blas():
-        for i, factor in enumerate(factors):
-            mats = assemble(rotor.with_shaft(rotor.shaft.scaled(factor)), speed_rad_s,
-                            **assembly_options)
-            solutions.append(natural_modes(mats))
-            if progress is not None:
-                progress(i + 1, factors.size)
-        return _sweep(solutions, factors, "stiffness_scale", mats.mass)
+    poly = coefficients(rotor, **assembly_options)
+    m, c, k = (a[0] for a in poly.batch(np.array([speed_rad_s], dtype=float)))
+    shaft_k = np.zeros_like(k)
+    shaft_k[:4, :4] = rotor.shaft.stiffness
+    stiffness = k + (factors[:, None, None] - 1.0) * shaft_k
+    count = factors.size
+    sol = solve_batch(np.broadcast_to(m, stiffness.shape), np.broadcast_to(c, stiffness.shape),
+                      stiffness)
+    if progress is not None:
+        progress(count, count)
+    return _sweep(sol, factors, "stiffness_scale", np.full(count, float(speed_rad_s)), m,
+                  poly.frame, poly.coordinates)
 
 
-@dataclass(frozen=True)
-class Resonance:
-    """A crossing of a tracked mode with the engine-order line ``order * Omega``.
+@dataclass(frozen=True, eq=False)
+class ModalConvergence:
+    """Fixed-hub rotating frequencies against the number of disk pairs kept (paper Fig. 4).
 
     Attributes
     ----------
-    mode : int
-        Tracked curve number (1-based).
-    order : int
-        Engine order k.
-    speed_rad_s, frequency_hz : float
-        Crossing point, linearly interpolated between the two bracketing sweep points.
-    whirl : str
-        Whirl of the mode at the nearer sweep point.
+    speed_rad_s : float
+    frequency_hz : (b, 2b) array
+        Row ``n - 1``: the ``2n`` ascending rotating-frame frequencies [Hz] of the model
+        truncated to ``n`` pairs (rigid shaft; Coriolis splits each pair into a forward
+        and a backward travelling wave), padded with NaN.
+    stiffening_source : str
+        Source of the centrifugal stiffening used.
     """
 
-    mode: int
-    order: int
     speed_rad_s: float
-    frequency_hz: float
-    whirl: str
+    frequency_hz: np.ndarray
+    stiffening_source: str
+
+    def __post_init__(self) -> None:
+        _readonly(self.frequency_hz)
 
 
-def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
-    """Crossings of every tracked mode with the lines ``k Omega`` in the sweep's frame.
-
-    In the fixed frame (the paper's Fig. 13) ``k Omega`` is an excitation fixed in space at
-    that frequency (unbalance for k = 1, shaft-borne forcing); in the rotating frame it is
-    what the blades see of a stationary k-lobed flow distortion, which drives only the
-    nodal diameters ``k mod N`` (read those on the interference diagram). The crossing
-    speed is interpolated linearly between sweep points: its error shrinks with the square
-    of the speed step.
-    """
-    if sweep.parameter_name != "speed_rad_s":
-        raise ModelError("resonances need a speed sweep")
-    speeds = sweep.speed_rad_s
-    omega = 2 * np.pi * sweep.frequency_hz
-    whirl = sweep.whirl
-    out = []
-    for k in engine_orders:
-        gap = omega - k * speeds[:, None]  # (K, n)
-        for mode in range(sweep.n_modes):
-            g = gap[:, mode]
-            for i in range(speeds.size - 1):
-                if not (g[i] > 0 >= g[i + 1] or g[i] < 0 <= g[i + 1]):
-                    continue
-                if omega[i, mode] <= 0 or omega[i + 1, mode] <= 0:
-                    continue  # a divergent (zero-frequency) root is no resonance
-                t = g[i] / (g[i] - g[i + 1])
-                speed = speeds[i] + t * (speeds[i + 1] - speeds[i])
-                out.append(
-                    Resonance(
-                        mode=mode + 1,
-                        order=int(k),
-                        speed_rad_s=float(speed),
-                        frequency_hz=float(k * speed / (2 * np.pi)),
-                        whirl=str(whirl[i if t < 0.5 else i + 1, mode]),
-                    )
-                )
-    return sorted(out, key=lambda r: (r.speed_rad_s, r.order))
-
-
-def modal_convergence(disk: BladedDisk, speed_rad_s: float, **assembly_options) -> np.ndarray:
+def modal_convergence(disk: BladedDisk, speed_rad_s: float, *, stiffening_source: str = "auto",
+                      **assembly_options) -> ModalConvergence:
     """Fixed-hub rotating frequencies [Hz] against the number of pairs kept (paper Fig. 4).
 
-    Returns a (b, 2b) array: row ``n - 1`` holds the ``2n`` ascending rotating-frame
-    frequencies (rigid shaft; Coriolis splits each pair into a forward and a backward
-    travelling wave) of the model truncated to ``n`` pairs, padded with NaN.
+    ``assembly_options`` (``coriolis``, ``centrifugal_stiffening``) pass to the assembly.
     """
     b = disk.n_modes
     out = np.full((b, 2 * b), np.nan)
-    with single_threaded_blas():
-        for n in range(1, b + 1):
-            rotor = Rotor(disk.truncated(n), Shaft.rigid())
-            sol = natural_modes(assemble(rotor, speed_rad_s, frame="rotating",
-                                         **assembly_options))
-            out[n - 1, : 2 * n] = np.sort(sol.frequency_hz)
-    return out
-
-
-@dataclass(frozen=True)
-class InterferenceMargin:
-    """Nearest natural frequency to an engine-order excitation on the interference diagram.
-
-    Attributes
-    ----------
-    order : int
-        Engine order k; it excites ``nodal_diameter = min(k mod N, N - k mod N)``.
-    nodal_diameter, family : int
-        Where the nearest mode is (family numbered from 1 by frequency).
-    speed_rad_s, excitation_hz, frequency_hz : float
-        Spin speed, ``k Omega / 2 pi`` and the mode's rotating-frame frequency.
-    margin_percent : float
-        ``100 (frequency - excitation) / excitation``: negative means the mode lies below
-        the excitation.
-    """
-
-    order: int
-    nodal_diameter: int
-    family: int
-    speed_rad_s: float
-    excitation_hz: float
-    frequency_hz: float
-    margin_percent: float
-
-
-def interference_margins(frequency_hz: np.ndarray, nodal_diameters: Sequence[int],
-                         n_blades: int, speed_rad_s: float,
-                         engine_orders: Sequence[int]) -> list[InterferenceMargin]:
-    """Frequency margin of the nearest mode to every engine order at one speed.
-
-    Parameters
-    ----------
-    frequency_hz : (n_nd, n_families) array
-        Rotating-frame frequencies per nodal diameter [Hz] (an interference diagram row).
-    nodal_diameters : sequence of int
-        The nodal diameter of each row.
-    n_blades : int
-        Sector count N, for the aliasing of engine orders onto nodal diameters.
-    speed_rad_s : float
-        Spin speed (> 0).
-    engine_orders : sequence of int
-    """
-    if speed_rad_s <= 0:
-        raise ModelError("interference margins need a positive speed")
-    rows = {int(nd): i for i, nd in enumerate(nodal_diameters)}
-    out = []
-    for k in engine_orders:
-        nd = min(k % n_blades, n_blades - k % n_blades)
-        if nd not in rows:
-            continue
-        excitation = k * speed_rad_s / (2 * np.pi)
-        freqs = np.asarray(frequency_hz)[rows[nd]]
-        j = int(np.argmin(np.abs(freqs - excitation)))
-        out.append(InterferenceMargin(
-            order=int(k), nodal_diameter=nd, family=j + 1, speed_rad_s=float(speed_rad_s),
-            excitation_hz=float(excitation), frequency_hz=float(freqs[j]),
-            margin_percent=float(100 * (freqs[j] - excitation) / excitation)))
-    return out
+    for n in range(1, b + 1):
+        sw = campbell(Rotor(disk.truncated(n), Shaft.rigid()), [speed_rad_s],
+                      frame="rotating", stiffening_source=stiffening_source,
+                      **assembly_options)
+        out[n - 1, : 2 * n] = np.sort(sw.frequency_hz[0])
+    return ModalConvergence(speed_rad_s=float(speed_rad_s), frequency_hz=out,
+                            stiffening_source=stiffening_source)

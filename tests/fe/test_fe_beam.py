@@ -7,10 +7,10 @@ Box ``[0, L] x [-b/2, b/2] x [-h/2, h/2]`` (L/h = 40, b/h = 2), all DOFs of the 
 from __future__ import annotations
 
 import numpy as np
-from fe_solid_helpers import box_mesh, cantilever_modes, classify
 from skfem import MeshHex
 
 from bladeshaft.fe import Material
+from tests.fe.fe_solid_helpers import box_mesh, cantilever_modes, classify
 
 L, B, H = 0.4, 0.02, 0.01
 

@@ -203,7 +203,7 @@ def test_bladeless_disk_has_no_strips():
 
 
 def test_invalid_parameters_name_the_field():
-    with pytest.raises(ModelError, match="disk.rim_radius_m"):
+    with pytest.raises(ModelError, match="disk.geometry.rim_radius_m"):
         DiskGeometry(hub_radius_m=0.1, rim_radius_m=0.05, thickness_m=0.01)
     with pytest.raises(ModelError, match="n_blades"):
         BladedDiskParams(n_blades=2, disk=DiskGeometry(0.05, 0.1, 0.01))

@@ -55,10 +55,10 @@ def campbell():
 
 
 def test_shapes_and_metadata(campbell):
-    assert campbell["n_blades"] == 5
-    np.testing.assert_array_equal(campbell["nodal_diameters"], [0, 1, 2])
-    np.testing.assert_array_equal(campbell["speeds_rad_s"], SPEEDS)
-    f = campbell["frequency_hz"]
+    assert campbell.n_blades == 5
+    np.testing.assert_array_equal(campbell.nodal_diameters, [0, 1, 2])
+    np.testing.assert_array_equal(campbell.speeds_rad_s, SPEEDS)
+    f = campbell.frequency_hz
     assert f.shape == (SPEEDS.size, 3, N_MODES)
     assert np.all(np.diff(f, axis=-1) >= 0.0)
     assert not f.flags.writeable
@@ -66,8 +66,8 @@ def test_shapes_and_metadata(campbell):
 
 def test_at_rest_equals_nodal_diameter_frequencies(campbell):
     ref = nodal_diameter_frequencies(_params(), N_MODES)
-    for j, k in enumerate(campbell["nodal_diameters"]):
-        np.testing.assert_allclose(campbell["frequency_hz"][0, j], ref[int(k)], rtol=1e-9)
+    for j, k in enumerate(campbell.nodal_diameters):
+        np.testing.assert_allclose(campbell.frequency_hz[0, j], ref[int(k)], rtol=1e-9)
 
 
 def test_nd1_matches_direct_prestressed_sector_solve(campbell):
@@ -78,11 +78,11 @@ def test_nd1_matches_direct_prestressed_sector_solve(campbell):
     )
     for i, omega in enumerate(SPEEDS):
         direct = solve_harmonic(sector, 1, N_MODES, stiffness=sector.stiffness + omega**2 * g)
-        np.testing.assert_allclose(campbell["frequency_hz"][i, 1], direct.frequency_hz, rtol=1e-6)
+        np.testing.assert_allclose(campbell.frequency_hz[i, 1], direct.frequency_hz, rtol=1e-6)
 
 
 def test_first_family_stiffens_with_speed(campbell):
-    f1 = campbell["frequency_hz"][:, :, 0]  # (speed, nd): the first (flapwise) family
+    f1 = campbell.frequency_hz[:, :, 0]  # (speed, nd): the first (flapwise) family
     assert np.all(np.diff(f1, axis=0) > 0.0)
     # a visible effect at the top speed (Omega / 2 pi = 477 Hz > f_0): more than 10 %
     assert np.all(f1[-1] > 1.1 * f1[0])

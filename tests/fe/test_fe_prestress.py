@@ -3,11 +3,7 @@
 Reference: flapwise first-mode frequency of a uniform Euler-Bernoulli cantilever rotating
 about an axis through its root (hub radius 0), nondimensional
 omega / sqrt(EI / (rho A L^4)) vs lambda = Omega sqrt(rho A L^4 / EI)
-(Wright, Smith, Thresher & Wang, J. Appl. Mech. 49, 1982, Table 1; Hodges & Rutkowski,
-AIAA J. 19, 1981):
-
-    lambda  0       2       4       6       8       10       12
-    omega   3.5160  4.1373  5.5850  7.3604  9.2568  11.2023  13.1702
+(Wright, Smith, Thresher & Wang 1982, Table 1: :mod:`tests.reference.rotating_beam_table`).
 
 Solved directly on the solid: (K + Omega^2 (K_sigma - M_spin)) x = omega^2 M x with
 K_sigma from the static centrifugal prestress at Omega = 1 rad/s (linear in Omega^2).
@@ -18,7 +14,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from fe_solid_helpers import clamped_x0_dofs, classify
 from scipy.sparse.linalg import spsolve
 from skfem import MeshHex
 from threadpoolctl import threadpool_limits
@@ -37,8 +32,10 @@ from bladeshaft.fe.prestress import (
     spin_softening_matrix,
     stress_field,
 )
+from tests.fe.fe_solid_helpers import clamped_x0_dofs, classify
+from tests.reference.rotating_beam_table import WRIGHT_1982_HUB0
 
-TABLE = {0: 3.5160, 2: 4.1373, 4: 5.5850, 6: 7.3604, 8: 9.2568, 10: 11.2023, 12: 13.1702}
+TABLE = {lam: modes[0] for lam, modes in WRIGHT_1982_HUB0.items() if lam % 2 == 0}
 L, B, H = 1.0, 0.04, 0.02  # span along x (radial), width along y, thickness along z
 
 

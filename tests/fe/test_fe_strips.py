@@ -43,11 +43,11 @@ def test_strip_breakdowns_approach_the_fe_geometric_stiffness(disk_and_breakdown
     strip method ignores the disk and the blade's chordwise stress redistribution)."""
     disk, breakdowns = disk_and_breakdowns
     omega = 1500.0
-    ref = modal_convergence(disk, omega, stiffening_source="geometric_stiffness")[-1]
-    w0 = modal_convergence(disk, 0.0)[-1]
+    ref = modal_convergence(disk, omega, stiffening_source="geometric_stiffness").frequency_hz[-1]
+    w0 = modal_convergence(disk, 0.0).frequency_hz[-1]
     errors = []
     for b in breakdowns:
         got = modal_convergence(dataclasses.replace(disk, **b), omega,
-                                stiffening_source="strips")[-1]
+                                stiffening_source="strips").frequency_hz[-1]
         errors.append(np.max(np.abs((got**2 - w0**2) / (ref**2 - w0**2) - 1)))
     assert errors[-1] < 0.05, errors  # the stiffening increment itself, within 5 %

@@ -22,10 +22,10 @@ from bladeshaft.fe.cyclic import (
     expand_nd1_pairs,
     full_annulus,
 )
-from bladeshaft.fe.direct import annulus_vector_matrix, direct_rotating_eigen, nd1_content
 from bladeshaft.fe.geometry import sector_mesh
 from bladeshaft.fe.prestress import modal_geometric_stiffness, sector_prestress
 from bladeshaft.model import cantilever_stiffness
+from tests.reference.fe_direct import annulus_vector_matrix, direct_rotating_eigen, nd1_content
 
 SPEED = 300.0  # rad/s
 K_SHAFT = cantilever_stiffness(2.0e4, 0.5)
@@ -105,7 +105,7 @@ def test_truncated_basis_converges_to_the_direct_solve(model):
 
 def test_harmonic1_block_equals_the_full_annulus_solve(model):
     """The exact harmonic +1 restriction (sector size) against the full annulus."""
-    from bladeshaft.fe.direct import harmonic1_rotating_eigen
+    from tests.reference.fe_direct import harmonic1_rotating_eigen
 
     _, direct = model
     params = small_rotor_params()

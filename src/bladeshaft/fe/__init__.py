@@ -17,13 +17,14 @@ from .geometry import (
     MeshResolution,
     sector_mesh,
 )
-from .interference import nodal_diameter_campbell
+from .interference import InterferenceDiagram, nodal_diameter_campbell
 
 __all__ = [
     "build_disk",
     "strip_breakdowns",
     "nodal_diameter_frequencies",
     "nodal_diameter_campbell",
+    "InterferenceDiagram",
     "BladedDiskParams",
     "BladeGeometry",
     "DiskGeometry",

@@ -29,9 +29,9 @@ from scipy.spatial import cKDTree
 from skfem import Basis, Mesh
 from threadpoolctl import threadpool_limits
 
-from bladeshaft._validate import readonly
+from bladeshaft._validate import as_int, readonly
 from bladeshaft.errors import ModelError
-from bladeshaft.model import rotation_z
+from bladeshaft.symmetry import rotation_z
 
 from .elasticity import (
     DEFAULT_INTORDER,
@@ -210,11 +210,7 @@ def cyclic_sector(
 
 
 def _check_harmonic(sector: CyclicSector, k: int) -> int:
-    if isinstance(k, bool) or int(k) != k or not 0 <= int(k) <= sector.n_sectors // 2:
-        raise ModelError(
-            f"nodal diameter must be an integer 0 ... N // 2 = {sector.n_sectors // 2}; got {k!r}"
-        )
-    return int(k)
+    return as_int(k, name="nodal diameter", minimum=0, maximum=sector.n_sectors // 2)
 
 
 def cyclic_transform(sector: CyclicSector, k: int) -> tuple[sp.csr_matrix, np.ndarray]:
@@ -324,10 +320,9 @@ def solve_harmonic(
     Kk = ((Kk + Kk.conj().T) * 0.5).tocsc()
     Mk = ((Mk + Mk.conj().T) * 0.5).tocsc()
     n = Kk.shape[0]
-    if isinstance(n_modes, bool) or int(n_modes) != n_modes or not 1 <= n_modes < n - 1:
-        raise ModelError(f"n_modes must be an integer 1 ... {n - 2}; got {n_modes!r}")
+    n_modes = as_int(n_modes, name="n_modes", minimum=1, maximum=n - 2)
     with threadpool_limits(1):
-        lam, vec = eigsh(Kk, k=int(n_modes), M=Mk, sigma=sigma, which="LM")
+        lam, vec = eigsh(Kk, k=n_modes, M=Mk, sigma=sigma, which="LM")
     order = np.argsort(lam)
     lam, vec = lam[order], vec[:, order]
     if np.any(lam <= 0.0):

@@ -37,7 +37,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from bladeshaft.errors import ModelError
+from bladeshaft._validate import as_int
+from bladeshaft.errors import ModelError, SolverError
 
 from .cyclic import (
     CyclicSector,
@@ -79,7 +80,8 @@ def blade_point_grid(smesh: SectorMesh, sector: CyclicSector) -> np.ndarray:
     dist, idx = cKDTree(sector.points).query(xyz.reshape(3, -1).T)
     scale = params.disk.rim_radius_m + params.blade.span_m
     if dist.max() > 1e-7 * scale:
-        raise RuntimeError("internal error: blade points not found among the DOF points")
+        raise SolverError("FE disk: blade points not found among the DOF points (mesh "
+                          "construction failed)")
     return idx.reshape(xyz.shape[1:])
 
 
@@ -143,12 +145,8 @@ def coarse_blade_strips(
     """
     grid = blade_point_grid(smesh, sector)  # (thickness, chord, span) sector points
     n_thick, n_ch, n_sp = grid.shape
-    for name, value, most in (("n_radial", n_radial, n_ch), ("n_tangential", n_tangential,
-                                                              n_sp)):
-        if isinstance(value, bool) or not isinstance(value, int | np.integer) or not (
-            1 <= value <= most
-        ):
-            raise ModelError(f"strips: {name} must be an integer 1 ... {most}; got {value!r}")
+    n_radial = as_int(n_radial, name="strips: n_radial", minimum=1, maximum=n_ch)
+    n_tangential = as_int(n_tangential, name="strips: n_tangential", minimum=1, maximum=n_sp)
     g = annulus.sector_to_global
     mid = n_thick // 2
     chord_bands = np.array_split(np.arange(n_ch), n_radial)

@@ -40,7 +40,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 from skfem import MeshHex, MeshHex2
 
-from bladeshaft.errors import ModelError
+from bladeshaft._validate import as_bool, as_float, as_int
+from bladeshaft.errors import ModelError, SolverError
 
 __all__ = [
     "Material",
@@ -54,26 +55,6 @@ __all__ = [
     "structured_hexes",
     "refine_grid",
 ]
-
-
-def _positive(value: float, name: str) -> float:
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise ModelError(f"{name} must be a finite positive number; got {value!r}")
-    return value
-
-
-def _finite(value: float, name: str) -> float:
-    value = float(value)
-    if not math.isfinite(value):
-        raise ModelError(f"{name} must be a finite number; got {value!r}")
-    return value
-
-
-def _count(value: int, name: str, minimum: int = 1) -> int:
-    if isinstance(value, bool) or int(value) != value or int(value) < minimum:
-        raise ModelError(f"{name} must be an integer >= {minimum}; got {value!r}")
-    return int(value)
 
 
 @dataclass(frozen=True)
@@ -101,10 +82,16 @@ class Material:
 
     def __post_init__(self) -> None:
         object.__setattr__(
-            self, "youngs_modulus_pa", _positive(self.youngs_modulus_pa, "youngs_modulus_pa")
+            self,
+            "youngs_modulus_pa",
+            as_float(self.youngs_modulus_pa, name="disk.material.youngs_modulus_pa", positive=True),
         )
-        object.__setattr__(self, "density_kg_m3", _positive(self.density_kg_m3, "density_kg_m3"))
-        nu = _finite(self.poisson_ratio, "poisson_ratio")
+        object.__setattr__(
+            self,
+            "density_kg_m3",
+            as_float(self.density_kg_m3, name="disk.material.density_kg_m3", positive=True),
+        )
+        nu = as_float(self.poisson_ratio, name="disk.material.poisson_ratio")
         if not -1.0 < nu < 0.5:
             raise ModelError(f"poisson_ratio must satisfy -1 < nu < 0.5; got {nu!r}")
         object.__setattr__(self, "poisson_ratio", nu)
@@ -146,17 +133,24 @@ class DiskGeometry:
     axial_offset_m: float = 0.0
 
     def __post_init__(self) -> None:
-        hub = _positive(self.hub_radius_m, "disk.hub_radius_m")
-        rim = _positive(self.rim_radius_m, "disk.rim_radius_m")
+        hub = as_float(self.hub_radius_m, name="disk.geometry.hub_radius_m", positive=True)
+        rim = as_float(self.rim_radius_m, name="disk.geometry.rim_radius_m", positive=True)
         if rim <= hub:
             raise ModelError(
-                f"disk.rim_radius_m must exceed disk.hub_radius_m ({hub!r}); got {rim!r}"
+                f"disk.geometry.rim_radius_m must exceed disk.geometry.hub_radius_m ({hub!r}); "
+                f"got {rim!r}"
             )
         object.__setattr__(self, "hub_radius_m", hub)
         object.__setattr__(self, "rim_radius_m", rim)
-        object.__setattr__(self, "thickness_m", _positive(self.thickness_m, "disk.thickness_m"))
         object.__setattr__(
-            self, "axial_offset_m", _finite(self.axial_offset_m, "disk.axial_offset_m")
+            self,
+            "thickness_m",
+            as_float(self.thickness_m, name="disk.geometry.thickness_m", positive=True),
+        )
+        object.__setattr__(
+            self,
+            "axial_offset_m",
+            as_float(self.axial_offset_m, name="disk.geometry.axial_offset_m"),
         )
 
 
@@ -193,13 +187,21 @@ class BladeGeometry:
     tip_thickness_m: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "span_m", _positive(self.span_m, "blade.span_m"))
-        object.__setattr__(self, "chord_m", _positive(self.chord_m, "blade.chord_m"))
-        object.__setattr__(self, "thickness_m", _positive(self.thickness_m, "blade.thickness_m"))
-        stagger = _finite(self.stagger_rad, "blade.stagger_rad")
-        twist = _finite(self.twist_rad, "blade.twist_rad")
+        object.__setattr__(
+            self, "span_m", as_float(self.span_m, name="disk.blade.span_m", positive=True)
+        )
+        object.__setattr__(
+            self, "chord_m", as_float(self.chord_m, name="disk.blade.chord_m", positive=True)
+        )
+        object.__setattr__(
+            self,
+            "thickness_m",
+            as_float(self.thickness_m, name="disk.blade.thickness_m", positive=True),
+        )
+        stagger = as_float(self.stagger_rad, name="disk.blade.stagger_rad")
+        twist = as_float(self.twist_rad, name="disk.blade.twist_rad")
         for name, angle in (
-            ("blade.stagger_rad", stagger),
+            ("disk.blade.stagger_rad", stagger),
             ("stagger at the tip", stagger + twist),
         ):
             if abs(angle) >= 0.5 * math.pi:
@@ -208,13 +210,15 @@ class BladeGeometry:
         object.__setattr__(self, "twist_rad", twist)
         if self.tip_chord_m is not None:
             object.__setattr__(
-                self, "tip_chord_m", _positive(self.tip_chord_m, "blade.tip_chord_m")
+                self,
+                "tip_chord_m",
+                as_float(self.tip_chord_m, name="disk.blade.tip_chord_m", positive=True),
             )
         if self.tip_thickness_m is not None:
             object.__setattr__(
                 self,
                 "tip_thickness_m",
-                _positive(self.tip_thickness_m, "blade.tip_thickness_m"),
+                as_float(self.tip_thickness_m, name="disk.blade.tip_thickness_m", positive=True),
             )
 
     def chord_at(self, fraction: float | np.ndarray) -> float | np.ndarray:
@@ -268,8 +272,7 @@ class MeshResolution:
     curved: bool = True
 
     def __post_init__(self) -> None:
-        if not isinstance(self.curved, bool):
-            raise ModelError(f"resolution.curved must be a bool; got {self.curved!r}")
+        as_bool(self.curved, name="disk.mesh.curved")
         for name in (
             "n_radial",
             "n_tangential",
@@ -280,7 +283,9 @@ class MeshResolution:
             "n_tangential_fill",
             "n_axial_fill",
         ):
-            object.__setattr__(self, name, _count(getattr(self, name), f"resolution.{name}"))
+            object.__setattr__(
+                self, name, as_int(getattr(self, name), name=f"disk.mesh.{name}", minimum=1)
+            )
 
 
 @dataclass(frozen=True)
@@ -308,7 +313,7 @@ class BladedDiskParams:
     resolution: MeshResolution = field(default_factory=MeshResolution)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "n_blades", _count(self.n_blades, "n_blades", minimum=3))
+        object.__setattr__(self, "n_blades", as_int(self.n_blades, name="disk.n_blades", minimum=3))
         for name, cls in (
             ("disk", DiskGeometry),
             ("material", Material),
@@ -468,7 +473,7 @@ def _blade_root_corners(params: BladedDiskParams) -> np.ndarray:
         raise ModelError(
             "blade root footprint must fit inside the disk rim face: its axial extent is "
             f"{z_extent:.3g} of disk.thickness_m (at most 0.9 allowed); increase "
-            "disk.thickness_m or reduce blade.chord_m"
+            "disk.geometry.thickness_m or reduce disk.blade.chord_m"
         )
     return corners
 
@@ -628,7 +633,7 @@ def sector_mesh(params: BladedDiskParams) -> SectorMesh:
         for linear, curved in blocks:
             dist, idx = tree.query(linear.reshape(3, -1).T)
             if dist.max() > tol:
-                raise RuntimeError("internal error: quadratic geometry nodes not matched")
+                raise SolverError("FE mesh: quadratic geometry nodes not matched")
             doflocs[:, idx] = curved.reshape(3, -1)
         mesh = MeshHex2(doflocs=doflocs, t=mesh2.t)
     return SectorMesh(

@@ -19,19 +19,51 @@ double frequency. The prestress is the linear (small-displacement) static soluti
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import eigsh
 from threadpoolctl import threadpool_limits
 
+from bladeshaft._validate import as_int
 from bladeshaft.errors import ModelError
 
 from .cyclic import cyclic_sector, cyclic_transform
 from .geometry import BladedDiskParams, sector_mesh
 from .prestress import sector_prestress, spin_softening_matrix
 
-__all__ = ["nodal_diameter_campbell"]
+__all__ = ["InterferenceDiagram", "nodal_diameter_campbell"]
+
+
+@dataclass(frozen=True, eq=False)
+class InterferenceDiagram:
+    """Rotating-frame, hub-clamped natural frequencies per speed and nodal diameter.
+
+    The data of a ZZENF (SAFE) interference diagram at each speed (read-only arrays).
+
+    Attributes
+    ----------
+    speeds_rad_s : (n_speeds,) array
+        Spin speeds [rad/s].
+    nodal_diameters : (n_nd,) int array
+    frequency_hz : (n_speeds, n_nd, n_modes) array
+        Frequencies [Hz], ascending per ``(speed, nd)`` (family 1 first).
+    n_blades : int
+        Sector count N (engine order k excites nodal diameter ``k mod N``, folded).
+    frame : str
+        What the frequencies are: rotating frame, hub clamped, prestressed, no Coriolis.
+    """
+
+    speeds_rad_s: np.ndarray
+    nodal_diameters: np.ndarray
+    frequency_hz: np.ndarray
+    n_blades: int
+    frame: str = "rotating (hub clamped, prestress, Coriolis neglected)"
+
+    def __post_init__(self) -> None:
+        for a in (self.speeds_rad_s, self.nodal_diameters, self.frequency_hz):
+            a.setflags(write=False)
 
 
 def _speeds(speeds_rad_s) -> np.ndarray:
@@ -50,7 +82,7 @@ def nodal_diameter_campbell(
     *,
     nodal_diameters=None,
     sigma: float = 0.0,
-) -> dict:
+) -> InterferenceDiagram:
     """Rotating-frame, hub-clamped natural frequencies per nodal diameter and speed.
 
     Centrifugal prestress (``Omega^2 K_sigma``) and spin softening (``-Omega^2 S``) are
@@ -76,10 +108,7 @@ def nodal_diameter_campbell(
 
     Returns
     -------
-    dict
-        ``frequency_hz``: ``(n_speeds, n_nd, n_modes)`` frequencies (Hz), ascending per
-        ``(speed, nd)``; ``nodal_diameters``: ``(n_nd,)`` int; ``speeds_rad_s``:
-        ``(n_speeds,)`` (rad/s); ``n_blades``: int.
+    InterferenceDiagram
 
     Raises
     ------
@@ -92,18 +121,12 @@ def nodal_diameter_campbell(
     speeds = _speeds(speeds_rad_s)
     if nodal_diameters is None:
         nodal_diameters = range(params.n_blades // 2 + 1)
-    nodal_diameters = list(nodal_diameters)
-    if any(isinstance(k, bool) or int(k) != k for k in nodal_diameters):
-        raise ModelError(f"nodal diameters must be integers; got {nodal_diameters!r}")
-    nds = np.array([int(k) for k in nodal_diameters], dtype=np.int64)
-    if nds.size == 0 or np.any((nds < 0) | (nds > params.n_blades // 2)):
-        raise ModelError(
-            f"nodal diameters must be integers 0 ... N // 2 = {params.n_blades // 2}; got "
-            f"{nodal_diameters!r}"
-        )
-    if isinstance(n_modes, bool) or int(n_modes) != n_modes or n_modes < 1:
-        raise ModelError(f"n_modes must be an integer >= 1; got {n_modes!r}")
-    n_modes = int(n_modes)
+    nds = np.array([as_int(k, name="nodal diameters", minimum=0,
+                           maximum=params.n_blades // 2) for k in nodal_diameters],
+                   dtype=np.int64)
+    if nds.size == 0:
+        raise ModelError("nodal diameters must list at least one nodal diameter")
+    n_modes = as_int(n_modes, name="n_modes", minimum=1)
 
     sector = cyclic_sector(sector_mesh(params))
     _, _, k_sigma = sector_prestress(sector)
@@ -140,11 +163,5 @@ def nodal_diameter_campbell(
                         f"{k} at {omega!r} rad/s: spin softening exceeds the stiffness"
                     )
                 freq[i, j] = np.sqrt(lam) / (2.0 * math.pi)
-    for arr in (speeds, nds, freq):
-        arr.setflags(write=False)
-    return {
-        "frequency_hz": freq,
-        "nodal_diameters": nds,
-        "speeds_rad_s": speeds,
-        "n_blades": int(params.n_blades),
-    }
+    return InterferenceDiagram(speeds_rad_s=speeds, nodal_diameters=nds, frequency_hz=freq,
+                               n_blades=int(params.n_blades))

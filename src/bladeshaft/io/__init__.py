@@ -1,16 +1,27 @@
-"""File formats: the TOML model file with its NPZ disk data, and results (JSON)."""
+"""File formats: the TOML model file with its NPZ disk data, and results (JSON, CSV)."""
 
 from .disk_npz import load_disk_npz, save_disk_npz
-from .model_file import Analysis, ModelFile, StiffnessSweepSpec, load_model
-from .results import results_dict, write_results
+from .model_file import (
+    Analysis,
+    ConvergenceSpec,
+    InterferenceSpec,
+    ModelFile,
+    StiffnessSweepSpec,
+    load_model,
+)
+from .results import results_document, sweep_dict, write_analysis, write_results
 
 __all__ = [
     "Analysis",
+    "ConvergenceSpec",
+    "InterferenceSpec",
     "ModelFile",
     "StiffnessSweepSpec",
     "load_disk_npz",
     "load_model",
-    "results_dict",
+    "results_document",
     "save_disk_npz",
+    "sweep_dict",
+    "write_analysis",
     "write_results",
 ]

@@ -24,9 +24,10 @@
     [disk.material]             # bladeshaft.fe.Material (default Ti-6Al-4V)
     [disk.mesh]                 # bladeshaft.fe.MeshResolution (element counts)
 
-The modes are cached in ``.bladeshaft_cache/`` beside the model file under a hash of
-everything that defines them (parameters, mode count, cache format version), so a second
-run only re-solves the small coupled problem. A damaged cache file is rebuilt.
+The modes are cached in ``.bladeshaft_cache/`` beside the model file (or the folder the
+caller names) under a hash of everything that defines them (parameters, mode count, cache
+format version), so a second run only re-solves the small coupled problem. A damaged
+cache file is rebuilt, with a :class:`~bladeshaft.errors.BladeshaftWarning`.
 """
 
 from __future__ import annotations
@@ -34,10 +35,12 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import sys
+import warnings
+from collections.abc import Callable
 from pathlib import Path
 
-from ..errors import ModelError
+from .._validate import as_bool, as_int
+from ..errors import BladeshaftWarning, ModelError
 from .disk_npz import disk_from_arrays, load_disk_npz, save_disk_npz
 
 CACHE_VERSION = 1
@@ -50,15 +53,11 @@ _KEYS = {"generator", "n_blades", "n_modes", "cache", "geometry", "blade", "mate
 def _build(cls, table, name: str):
     if not isinstance(table, dict):
         raise ModelError(f"[{name}] must be a table")
-    types = {f.name: str(f.type) for f in dataclasses.fields(cls)}
-    unknown = sorted(set(table) - set(types))
+    allowed = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(table) - allowed)
     if unknown:
-        raise ModelError(f"unknown key(s) {unknown} in [{name}]; allowed: {sorted(types)}")
-    for key, value in table.items():
-        # TOML true/false must not pass for a number (Python's bool is an int)
-        if isinstance(value, bool) and "bool" not in types[key]:
-            raise ModelError(f"{name}.{key} must be a number; got {value!r}")
-    try:
+        raise ModelError(f"unknown key(s) {unknown} in [{name}]; allowed: {sorted(allowed)}")
+    try:  # the parameter classes validate every value (type, sign, range) themselves
         return cls(**table)
     except TypeError as exc:
         raise ModelError(f"[{name}]: {exc}") from None
@@ -74,11 +73,8 @@ def fe_params(table: dict):
                          f"{sorted(_KEYS)}")
     if "geometry" not in table:
         raise ModelError("[disk.geometry] is required with generator = 'fe'")
-    n_blades = table.get("n_blades")
-    if isinstance(n_blades, bool) or not isinstance(n_blades, int):
-        raise ModelError(f"disk.n_blades must be an integer >= 3; got {n_blades!r}")
     return fe.BladedDiskParams(
-        n_blades=n_blades,
+        n_blades=as_int(table.get("n_blades"), name="disk.n_blades", minimum=3),
         disk=_build(fe.DiskGeometry, table["geometry"], "disk.geometry"),
         blade=_build(fe.BladeGeometry, table["blade"], "disk.blade") if "blade" in table
         else None,
@@ -94,28 +90,43 @@ def cache_key(params, n_modes: int) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
-def generated_disk(table: dict, base_dir: Path, **disk_options):
+def generated_disk(table: dict, base_dir: Path, *, log: Callable[[str], None] | None = None,
+                   cache_dir: Path | None = None, **disk_options):
     """Build (or read from the cache) the FE disk of a ``[disk]`` table.
 
-    Returns the :class:`~bladeshaft.model.BladedDisk` and its FE parameters.
+    Parameters
+    ----------
+    table : dict
+        The ``[disk]`` table.
+    base_dir : Path
+        Folder of the model file (default home of the cache).
+    log : callable, optional
+        Receives a progress message before the FE build; ``None`` says nothing.
+    cache_dir : Path, optional
+        Cache folder (default ``base_dir / ".bladeshaft_cache"``).
+    **disk_options
+        ``damping_ratio``, ``cyclic_tolerance`` of :class:`~bladeshaft.model.BladedDisk`.
+
+    Returns
+    -------
+    (BladedDisk, BladedDiskParams)
     """
     from .. import fe
 
     params = fe_params(table)
-    n_modes = table.get("n_modes", 4)
-    if isinstance(n_modes, bool) or not isinstance(n_modes, int) or n_modes < 1:
-        raise ModelError(f"disk.n_modes must be an integer >= 1; got {n_modes!r}")
-    use_cache = table.get("cache", True)
-    if not isinstance(use_cache, bool):
-        raise ModelError(f"disk.cache must be true or false; got {use_cache!r}")
-    path = base_dir / ".bladeshaft_cache" / f"fe-{cache_key(params, n_modes)}.npz"
+    n_modes = as_int(table.get("n_modes", 4), name="disk.n_modes", minimum=1)
+    use_cache = as_bool(table.get("cache", True), name="disk.cache")
+    folder = base_dir / ".bladeshaft_cache" if cache_dir is None else cache_dir
+    path = folder / f"fe-{cache_key(params, n_modes)}.npz"
     if use_cache and path.is_file():
         try:
             return load_disk_npz(path, **disk_options), params
         except ModelError as exc:
-            print(f"warning: rebuilding the damaged FE cache {path} ({exc})", file=sys.stderr)
-    print("building the finite-element bladed disk (cached for later runs) ...",
-          file=sys.stderr, flush=True)
+            warnings.warn(f"rebuilding the damaged FE cache {path} ({exc})", BladeshaftWarning,
+                          stacklevel=2)
+    if log is not None:
+        log("building the finite-element bladed disk"
+            + (" (cached for later runs)" if use_cache else "") + " ...")
     data = fe.build_disk(params, n_modes)
     if use_cache:
         save_disk_npz(path, data, overwrite=True)  # our own cache file, keyed by content

@@ -23,7 +23,7 @@
     frame = "fixed"             # or "rotating" (rigid shaft only)
     coriolis = true
     centrifugal_stiffening = true
-    stiffening_source = "auto"  # "auto" | "strips" | "geometric_stiffness"
+    stiffening_source = "auto"  # "auto" | "strips" | "geometric_stiffness" | "none"
     engine_orders = 6           # resonances with k * Omega for k = 1..6 (or a list)
     operating_range_rad_s = [300.0, 500.0]   # optional: shaded, resonances in it flagged
 
@@ -47,17 +47,21 @@
 from __future__ import annotations
 
 import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from .._validate import as_array, as_bool, as_choice, as_float, as_int
+from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..errors import ModelError
-from ..model import Rotor, Shaft
+from ..model import SHAFT_KINDS, BladedDisk, Rotor, Shaft
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
-__all__ = ["Analysis", "StiffnessSweepSpec", "ModelFile", "load_model"]
+__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec", "ModelFile",
+           "load_model"]
 
 _SECTIONS = {
     "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance"},
@@ -70,9 +74,13 @@ _SECTIONS = {
     "interference": {"speeds_rad_s", "n_modes"},
 }
 _REQUIRED_SECTIONS = ("disk", "shaft", "analysis")
+_SHAFT_INERTIA = ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2")
+_SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", *_SHAFT_INERTIA},
+               "matrix": {"kind", "stiffness", "damping", *_SHAFT_INERTIA},
+               "rigid": {"kind"}}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Analysis:
     """The ``[analysis]`` section: the Campbell sweep and the physics switches."""
 
@@ -86,12 +94,13 @@ class Analysis:
 
     @property
     def assembly_options(self) -> dict:
+        """Keywords of :func:`bladeshaft.assembly.assemble` and the sweeps."""
         return {"frame": self.frame, "coriolis": self.coriolis,
                 "centrifugal_stiffening": self.centrifugal_stiffening,
                 "stiffening_source": self.stiffening_source}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class StiffnessSweepSpec:
     """The ``[stiffness_sweep]`` section: one sweep per speed, pair count and switch."""
 
@@ -102,6 +111,14 @@ class StiffnessSweepSpec:
 
 
 @dataclass(frozen=True)
+class ConvergenceSpec:
+    """The ``[convergence]`` section: rotating frequencies against pairs and strips."""
+
+    speed_rad_s: float
+    strips: tuple[tuple[int, int], ...] = ()
+
+
+@dataclass(frozen=True)
 class InterferenceSpec:
     """The ``[interference]`` section (generated FE disks only)."""
 
@@ -109,124 +126,219 @@ class InterferenceSpec:
     n_modes: int
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ModelFile:
     """A loaded model file: the rotor and what to compute."""
 
     path: Path
     rotor: Rotor
     analysis: Analysis
-    stiffness_sweep: StiffnessSweepSpec | None
-    convergence_speed_rad_s: float | None = None
-    convergence_strips: tuple[tuple[int, int], ...] = ()
+    stiffness_sweep: StiffnessSweepSpec | None = None
+    convergence: ConvergenceSpec | None = None
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
 
 
-def _check_keys(table: dict, section: str) -> None:
+# -- helpers shared by the tables -------------------------------------------------------
+def _check_keys(table, section: str, allowed=None) -> dict:
     if not isinstance(table, dict):
         raise ModelError(f"[{section}] must be a table")
-    unknown = sorted(set(table) - _SECTIONS[section])
+    allowed = _SECTIONS[section] if allowed is None else allowed
+    unknown = sorted(set(table) - allowed)
     if unknown:
-        raise ModelError(f"unknown key(s) {unknown} in [{section}]; allowed: "
-                         f"{sorted(_SECTIONS[section])}")
+        raise ModelError(f"unknown key(s) {unknown} in [{section}]; allowed: {sorted(allowed)}")
+    return table
 
 
-def _bool(table: dict, key: str, section: str, default: bool) -> bool:
-    value = table.get(key, default)
-    if not isinstance(value, bool):
-        raise ModelError(f"{section}.{key} must be true or false; got {value!r}")
-    return value
-
-
-def _number(table: dict, key: str, section: str, default=None) -> float:
-    value = table.get(key, default)
-    if value is None:
+def _required(table: dict, key: str, section: str):
+    if key not in table:
         raise ModelError(f"{section}.{key} is required")
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ModelError(f"{section}.{key} must be a number; got {value!r}")
-    return float(value)
+    return table[key]
 
 
 def _values(value, name: str, *, log: bool) -> np.ndarray:
     """A list of numbers, or ``{start, stop, num}`` (linear, or log-spaced if ``log``)."""
     if isinstance(value, dict):
-        extra = sorted(set(value) - {"start", "stop", "num"})
-        if extra or not {"start", "stop", "num"} <= set(value):
+        if set(value) != {"start", "stop", "num"}:
             raise ModelError(f"{name} as a table needs exactly start, stop, num; got "
                              f"{sorted(value)}")
-        start, stop = (_number(value, k, name) for k in ("start", "stop"))
-        num = value["num"]
-        if isinstance(num, bool) or not isinstance(num, int) or num < 1:
-            raise ModelError(f"{name}.num must be a positive integer; got {num!r}")
-        if log:
-            if start <= 0 or stop <= 0:
-                raise ModelError(f"{name}: start and stop must be > 0 (log spacing)")
-            return np.geomspace(start, stop, num)
-        return np.linspace(start, stop, num)
-    if not isinstance(value, list) or not value or not all(
-        isinstance(v, int | float) and not isinstance(v, bool) for v in value
-    ):
+        start = as_float(value["start"], name=f"{name}.start", positive=log)
+        stop = as_float(value["stop"], name=f"{name}.stop", positive=log)
+        num = as_int(value["num"], name=f"{name}.num", minimum=1)
+        return np.geomspace(start, stop, num) if log else np.linspace(start, stop, num)
+    if not isinstance(value, list) or not value:
         raise ModelError(f"{name} must be a non-empty list of numbers or a table "
                          "{start, stop, num}")
-    out = np.array(value, dtype=float)
-    if not np.all(np.isfinite(out)):
-        raise ModelError(f"{name} must be finite numbers; got {value!r}")
-    return out
+    return np.array([as_float(v, name=f"{name}[{i}]") for i, v in enumerate(value)])
 
 
-def _shaft(table: dict) -> Shaft:
-    kind = table.get("kind")
-    if kind not in ("cantilever", "matrix", "rigid"):
-        raise ModelError(f"shaft.kind must be 'cantilever', 'matrix' or 'rigid'; got {kind!r}")
-    allowed = {
-        "cantilever": {"kind", "EI", "length", "damping"},
-        "matrix": {"kind", "stiffness", "damping"},
-        "rigid": {"kind"},
-    }[kind] | ({"mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2"}
-               if kind != "rigid" else set())
-    wrong = sorted(set(table) - allowed)
+def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> tuple[int, ...]:
+    if not isinstance(value, list):
+        raise ModelError(f"{name} must be a list of integers; got {value!r}")
+    return tuple(as_int(v, name=f"{name}[{i}]", minimum=minimum, maximum=maximum)
+                 for i, v in enumerate(value))
+
+
+# -- one parser per table ----------------------------------------------------------------
+def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
+          cache_dir: Path | None) -> tuple[BladedDisk, object | None]:
+    """``[disk]``: a disk.npz file, or the built-in FE generator (with its sub-tables)."""
+    if not isinstance(table, dict):
+        raise ModelError("[disk] must be a table")
+    options = {}
+    if "damping_ratio" in table:
+        options["damping_ratio"] = table["damping_ratio"]
+    if "cyclic_tolerance" in table:
+        options["cyclic_tolerance"] = as_float(table["cyclic_tolerance"],
+                                               name="disk.cyclic_tolerance")
+    if "generator" in table:
+        if table["generator"] != "fe":
+            raise ModelError(f"disk.generator must be 'fe'; got {table['generator']!r}")
+        if "modes" in table:
+            raise ModelError("give either disk.modes (a file) or disk.generator, not both")
+        return generated_disk(table, base_dir, log=log, cache_dir=cache_dir, **options)
+    _check_keys(table, "disk")
+    if not isinstance(table.get("modes"), str):
+        raise ModelError("disk.modes must name the disk .npz file (relative to the TOML "
+                         "file), or disk.generator = 'fe' build one")
+    disk = load_disk_npz(base_dir / table["modes"], **options)
+    if "n_modes" in table:
+        disk = disk.truncated(as_int(table["n_modes"], name="disk.n_modes", minimum=0,
+                                     maximum=disk.n_modes))
+    return disk, None
+
+
+def _shaft(table) -> Shaft:
+    """``[shaft]``: a cantilever, a 4 x 4 matrix or a rigid support."""
+    if not isinstance(table, dict):
+        raise ModelError("[shaft] must be a table")
+    kind = as_choice(table.get("kind"), name="shaft.kind", choices=SHAFT_KINDS)
+    wrong = sorted(set(table) - _SHAFT_KEYS[kind])
     if wrong:
         raise ModelError(f"shaft key(s) {wrong} do not apply to kind = {kind!r}; allowed: "
-                         f"{sorted(allowed)}")
+                         f"{sorted(_SHAFT_KEYS[kind])}")
     if kind == "rigid":
         return Shaft.rigid()
-    extras = {k: _number(table, k, "shaft") for k in
-              ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2") if k in table}
+    extras = {k: as_float(table[k], name=f"shaft.{k}", nonnegative=True)
+              for k in _SHAFT_INERTIA if k in table}
+    damping = None
+    if "damping" in table:
+        damping = as_array(table["damping"], name="shaft.damping", shape=(4, 4))
     if kind == "cantilever":
-        return Shaft.cantilever(_number(table, "EI", "shaft"), _number(table, "length", "shaft"),
-                                damping=table.get("damping"), **extras)
+        return Shaft.cantilever(as_float(_required(table, "EI", "shaft"), name="shaft.EI",
+                                         positive=True),
+                                as_float(_required(table, "length", "shaft"),
+                                         name="shaft.length", positive=True),
+                                damping=damping, **extras)
     if "stiffness" not in table:
         raise ModelError("shaft.stiffness (4x4, order u, v, phi_x, phi_y) is required for "
                          "kind = 'matrix'")
-    return Shaft.matrix(table["stiffness"], table.get("damping"), **extras)
+    stiffness = as_array(table["stiffness"], name="shaft.stiffness", shape=(4, 4))
+    return Shaft.matrix(stiffness, damping, **extras)
+
+
+def _engine_orders(value) -> tuple[int, ...]:
+    if isinstance(value, list):
+        return _int_list(value, "analysis.engine_orders", minimum=1)
+    return tuple(range(1, as_int(value, name="analysis.engine_orders", minimum=0) + 1))
 
 
 def _operating_range(value) -> tuple[float, float] | None:
     if value is None:
         return None
-    if (not isinstance(value, list) or len(value) != 2
-            or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
-            or not np.all(np.isfinite(value)) or not 0 <= value[0] < value[1]):
+    if not isinstance(value, list) or len(value) != 2:
+        raise ModelError(f"analysis.operating_range_rad_s must be [low, high]; got {value!r}")
+    low, high = (as_float(v, name="analysis.operating_range_rad_s", nonnegative=True)
+                 for v in value)
+    if not low < high:
         raise ModelError(f"analysis.operating_range_rad_s must be [low, high] with "
                          f"0 <= low < high; got {value!r}")
-    return float(value[0]), float(value[1])
+    return low, high
 
 
-def _engine_orders(value) -> tuple[int, ...]:
-    if isinstance(value, int) and not isinstance(value, bool):
-        if value < 0:
-            raise ModelError("analysis.engine_orders must be >= 0")
-        return tuple(range(1, value + 1))
-    if isinstance(value, list) and all(isinstance(v, int) and not isinstance(v, bool) and v > 0
-                                       for v in value):
-        return tuple(value)
-    raise ModelError(f"analysis.engine_orders must be an integer K (orders 1..K) or a list of "
-                     f"positive integers; got {value!r}")
+def _analysis(table, rotor: Rotor) -> Analysis:
+    """``[analysis]``: the Campbell sweep, the physics switches and the resonances."""
+    analysis = Analysis(
+        speeds_rad_s=_values(_required(table, "speeds_rad_s", "analysis"),
+                             "analysis.speeds_rad_s", log=False),
+        frame=as_choice(table.get("frame", "fixed"), name="analysis.frame", choices=FRAMES),
+        coriolis=as_bool(table.get("coriolis", True), name="analysis.coriolis"),
+        centrifugal_stiffening=as_bool(table.get("centrifugal_stiffening", True),
+                                       name="analysis.centrifugal_stiffening"),
+        stiffening_source=as_choice(table.get("stiffening_source", "auto"),
+                                    name="analysis.stiffening_source",
+                                    choices=STIFFENING_SOURCES),
+        engine_orders=_engine_orders(table.get("engine_orders", 6)),
+        operating_range_rad_s=_operating_range(table.get("operating_range_rad_s")),
+    )
+    if analysis.frame == "rotating" and not rotor.shaft.is_rigid:
+        raise ModelError("analysis.frame = 'rotating' needs shaft.kind = 'rigid'")
+    return analysis
 
 
-def load_model(path: str | Path) -> ModelFile:
+def _stiffness_sweep(table, rotor: Rotor, analysis: Analysis) -> StiffnessSweepSpec:
+    """``[stiffness_sweep]``: frequencies against a factor on the shaft stiffness."""
+    if rotor.shaft.is_rigid:
+        raise ModelError("[stiffness_sweep] needs a flexible shaft (kind 'cantilever' or "
+                         "'matrix')")
+    speeds = _values(_required(table, "speeds_rad_s", "stiffness_sweep"),
+                     "stiffness_sweep.speeds_rad_s", log=False)
+    scale = _values(_required(table, "scale", "stiffness_sweep"), "stiffness_sweep.scale",
+                    log=True)
+    if np.any(scale <= 0):
+        raise ModelError("stiffness_sweep.scale values must be > 0")
+    n_modes = _int_list(table.get("n_modes", [rotor.disk.n_modes]), "stiffness_sweep.n_modes",
+                        minimum=0, maximum=rotor.disk.n_modes)
+    coriolis = table.get("coriolis", [analysis.coriolis])
+    if not isinstance(coriolis, list):
+        raise ModelError(f"stiffness_sweep.coriolis must be a list of true/false; got "
+                         f"{coriolis!r}")
+    coriolis = tuple(as_bool(c, name="stiffness_sweep.coriolis") for c in coriolis)
+    return StiffnessSweepSpec(tuple(float(s) for s in speeds), scale, n_modes, coriolis)
+
+
+def _convergence(table, rotor: Rotor, fe_params) -> ConvergenceSpec:
+    """``[convergence]``: rotating frequencies against pairs kept, and strip breakdowns."""
+    if rotor.disk.n_modes == 0:
+        raise ModelError("[convergence] needs a disk with modes")
+    speed = as_float(_required(table, "speed_rad_s", "convergence"),
+                     name="convergence.speed_rad_s", nonnegative=True)
+    strips = table.get("strips", [])
+    if not isinstance(strips, list) or not all(isinstance(c, list) and len(c) == 2
+                                               for c in strips):
+        raise ModelError(f"convergence.strips must be a list of [n_radial, n_tangential] "
+                         f"positive integer pairs; got {strips!r}")
+    counts = tuple(tuple(as_int(v, name="convergence.strips", minimum=1) for v in c)
+                   for c in strips)
+    if counts and fe_params is None:
+        raise ModelError("convergence.strips needs the built-in FE disk (disk.generator "
+                         "= 'fe'), which can lay out coarser strips")
+    return ConvergenceSpec(speed_rad_s=speed, strips=counts)
+
+
+def _interference(table, fe_params) -> InterferenceSpec:
+    """``[interference]``: ZZENF data of every nodal diameter (built-in FE disk only)."""
+    if fe_params is None:
+        raise ModelError("[interference] needs the built-in FE disk (disk.generator = "
+                         "'fe'): it solves every nodal diameter, not only ND = 1")
+    speeds = _values(_required(table, "speeds_rad_s", "interference"),
+                     "interference.speeds_rad_s", log=False)
+    n = as_int(table.get("n_modes", 4), name="interference.n_modes", minimum=1)
+    return InterferenceSpec(tuple(float(v) for v in speeds), n)
+
+
+def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
+               cache_dir: str | Path | None = None) -> ModelFile:
     """Read and validate a TOML model file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The model file.
+    log : callable, optional
+        Receives progress messages (the FE build); ``None`` says nothing.
+    cache_dir : str or Path, optional
+        Folder of the FE disk cache (default: ``.bladeshaft_cache`` beside the model file).
 
     Raises
     ------
@@ -247,114 +359,20 @@ def load_model(path: str | Path) -> ModelFile:
         if section not in doc:
             raise ModelError(f"{path}: missing section [{section}]")
     for section, table in doc.items():
-        if section != "disk":  # [disk] is checked below, by the kind of disk it describes
-            _check_keys(table, section)
+        if section != "disk":  # [disk] is checked by the kind of disk it describes
+            _check_keys(table, section)  # every key, before any expensive step
 
-    disk_t = doc["disk"]
-    params = None
-    if not isinstance(disk_t, dict):
-        raise ModelError("[disk] must be a table")
-    options = {}
-    if "damping_ratio" in disk_t:
-        options["damping_ratio"] = disk_t["damping_ratio"]
-    if "cyclic_tolerance" in disk_t:
-        options["cyclic_tolerance"] = _number(disk_t, "cyclic_tolerance", "disk")
-    if "generator" in disk_t:
-        if disk_t["generator"] != "fe":
-            raise ModelError(f"disk.generator must be 'fe'; got {disk_t['generator']!r}")
-        if "modes" in disk_t:
-            raise ModelError("give either disk.modes (a file) or disk.generator, not both")
-        disk, params = generated_disk(disk_t, path.parent, **options)
-    else:
-        _check_keys(disk_t, "disk")
-        if "modes" not in disk_t or not isinstance(disk_t["modes"], str):
-            raise ModelError("disk.modes must name the disk .npz file (relative to the TOML "
-                             "file), or disk.generator = 'fe' build one")
-        disk = load_disk_npz(path.parent / disk_t["modes"], **options)
-    if "n_modes" in disk_t and "generator" not in disk_t:
-        n = disk_t["n_modes"]
-        if isinstance(n, bool) or not isinstance(n, int):
-            raise ModelError(f"disk.n_modes must be an integer; got {n!r}")
-        disk = disk.truncated(n)
+    disk, fe_params = _disk(doc["disk"], path.parent, log,
+                            None if cache_dir is None else Path(cache_dir))
     rotor = Rotor(disk, _shaft(doc["shaft"]))
-
-    an = doc["analysis"]
-    if "speeds_rad_s" not in an:
-        raise ModelError("analysis.speeds_rad_s is required")
-    analysis = Analysis(
-        speeds_rad_s=_values(an["speeds_rad_s"], "analysis.speeds_rad_s", log=False),
-        frame=an.get("frame", "fixed"),
-        coriolis=_bool(an, "coriolis", "analysis", True),
-        centrifugal_stiffening=_bool(an, "centrifugal_stiffening", "analysis", True),
-        stiffening_source=an.get("stiffening_source", "auto"),
-        engine_orders=_engine_orders(an.get("engine_orders", 6)),
-        operating_range_rad_s=_operating_range(an.get("operating_range_rad_s")),
+    analysis = _analysis(doc["analysis"], rotor)
+    return ModelFile(
+        path=path, rotor=rotor, analysis=analysis,
+        stiffness_sweep=(_stiffness_sweep(doc["stiffness_sweep"], rotor, analysis)
+                         if "stiffness_sweep" in doc else None),
+        convergence=(_convergence(doc["convergence"], rotor, fe_params)
+                     if "convergence" in doc else None),
+        interference=(_interference(doc["interference"], fe_params)
+                      if "interference" in doc else None),
+        fe_params=fe_params,
     )
-    if analysis.stiffening_source not in ("auto", "strips", "geometric_stiffness"):
-        raise ModelError(f"analysis.stiffening_source must be 'auto', 'strips' or "
-                         f"'geometric_stiffness'; got {analysis.stiffening_source!r}")
-    if analysis.frame not in ("fixed", "rotating"):
-        raise ModelError(f"analysis.frame must be 'fixed' or 'rotating'; got {analysis.frame!r}")
-    if analysis.frame == "rotating" and not rotor.shaft.is_rigid:
-        raise ModelError("analysis.frame = 'rotating' needs shaft.kind = 'rigid'")
-
-    sweep = None
-    if "stiffness_sweep" in doc:
-        st = doc["stiffness_sweep"]
-        if rotor.shaft.is_rigid:
-            raise ModelError("[stiffness_sweep] needs a flexible shaft (kind 'cantilever' or "
-                             "'matrix')")
-        for key in ("speeds_rad_s", "scale"):
-            if key not in st:
-                raise ModelError(f"stiffness_sweep.{key} is required")
-        speeds = _values(st["speeds_rad_s"], "stiffness_sweep.speeds_rad_s", log=False)
-        scale = _values(st["scale"], "stiffness_sweep.scale", log=True)
-        if np.any(scale <= 0):
-            raise ModelError("stiffness_sweep.scale values must be > 0")
-        n_modes = st.get("n_modes", [rotor.disk.n_modes])
-        if not isinstance(n_modes, list) or not all(
-            isinstance(n, int) and not isinstance(n, bool) and 0 <= n <= rotor.disk.n_modes
-            for n in n_modes
-        ):
-            raise ModelError(f"stiffness_sweep.n_modes must be a list of integers in "
-                             f"0..{rotor.disk.n_modes}; got {n_modes!r}")
-        coriolis = st.get("coriolis", [analysis.coriolis])
-        if not isinstance(coriolis, list) or not all(isinstance(c, bool) for c in coriolis):
-            raise ModelError(f"stiffness_sweep.coriolis must be a list of true/false; got "
-                             f"{coriolis!r}")
-        sweep = StiffnessSweepSpec(tuple(float(s) for s in speeds), scale, tuple(n_modes),
-                                   tuple(coriolis))
-    convergence = None
-    if "convergence" in doc:
-        if rotor.disk.n_modes == 0:
-            raise ModelError("[convergence] needs a disk with modes")
-        convergence = _number(doc["convergence"], "speed_rad_s", "convergence")
-        strips = doc["convergence"].get("strips", [])
-        if not isinstance(strips, list) or not all(
-            isinstance(c, list) and len(c) == 2
-            and all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in c)
-            for c in strips
-        ):
-            raise ModelError(f"convergence.strips must be a list of [n_radial, n_tangential] "
-                             f"positive integer pairs; got {strips!r}")
-        if strips and params is None:
-            raise ModelError("convergence.strips needs the built-in FE disk (disk.generator "
-                             "= 'fe'), which can lay out coarser strips")
-    interference = None
-    if "interference" in doc:
-        it = doc["interference"]
-        if params is None:
-            raise ModelError("[interference] needs the built-in FE disk (disk.generator = "
-                             "'fe'): it solves every nodal diameter, not only ND = 1")
-        n = it.get("n_modes", 4)
-        if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-            raise ModelError(f"interference.n_modes must be an integer >= 1; got {n!r}")
-        if "speeds_rad_s" not in it:
-            raise ModelError("interference.speeds_rad_s is required")
-        speeds = _values(it["speeds_rad_s"], "interference.speeds_rad_s", log=False)
-        interference = InterferenceSpec(tuple(float(v) for v in speeds), n)
-    return ModelFile(path=path, rotor=rotor, analysis=analysis, stiffness_sweep=sweep,
-                     convergence_speed_rad_s=convergence,
-                     convergence_strips=tuple(tuple(c) for c in strips) if convergence else (),
-                     interference=interference,
-                     fe_params=params)

@@ -9,11 +9,14 @@ Contract keys::
     whirl            [K][n] "forward" | "backward", same order
 
 Extensions: ``forward_fraction`` [K][n] (kinetic-energy share of forward whirl, same
-order), ``unstable`` [K][n] (growth beyond round-off, see ``solve.STABILITY_TOLERANCE``),
+order), ``unstable`` [K][n] (growth beyond the solve's error bound, see :mod:`bladeshaft.solve`),
+``growth_rate_tolerance_1_s`` [K][n] (that bound),
 ``curve`` [K][n] (1-based tracked-curve number of each entry: the entries of one
 curve across speeds form one continuous mode), ``resonances`` (engine-order crossings),
 ``uncoupled`` and ``stiffness_sweeps`` (the same layout, over speed or stiffness scale),
-``model`` (counts, units, coordinate order) and ``units``.
+``convergence``, ``interference`` (with the engine-order ``margins``),
+``operating_range_rad_s`` (and ``in_operating_range`` on each resonance), ``model``
+(counts, units, coordinate order), ``coordinates`` and ``units``.
 """
 
 from __future__ import annotations
@@ -22,10 +25,17 @@ import json
 import math
 from dataclasses import asdict
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..sweep import Resonance, Sweep
+from ..sweep import Sweep
+
+if TYPE_CHECKING:
+    from ..analysis import AnalysisResult, StiffnessCase
+
+__all__ = ["sweep_dict", "results_document", "write_results", "write_resonance_table",
+           "write_analysis"]
 
 
 def _finite(x):
@@ -44,6 +54,7 @@ def sweep_dict(sweep: Sweep) -> dict:
         "whirl": take(sweep.whirl).tolist(),
         "forward_fraction": [_finite(r) for r in take(sweep.forward_fraction)],
         "unstable": take(sweep.unstable).tolist(),
+        "growth_rate_tolerance_1_s": [_finite(r) for r in take(sweep.growth_rate_tolerance_1_s)],
         "curve": (order + 1).tolist(),
     }
     if sweep.parameter_name != "speed_rad_s":
@@ -51,25 +62,74 @@ def sweep_dict(sweep: Sweep) -> dict:
     return out
 
 
-def results_dict(
-    campbell: Sweep,
-    *,
-    resonances: list[Resonance] = (),
-    uncoupled: dict[str, Sweep] | None = None,
-    stiffness_sweeps: list[dict] | None = None,
-    model: dict | None = None,
-) -> dict:
-    """Assemble the ``results.json`` document."""
-    out = sweep_dict(campbell)
-    out["coordinates"] = list(campbell.coordinates)
-    out["resonances"] = [asdict(r) for r in resonances]
-    if uncoupled:
-        out["uncoupled"] = {name: sweep_dict(s) for name, s in uncoupled.items()}
-    if stiffness_sweeps:
-        out["stiffness_sweeps"] = stiffness_sweeps
-    if model:
-        out["model"] = model
+def _stiffness_case(case: StiffnessCase) -> dict:
+    doc = sweep_dict(case.coupled)
+    doc.update(n_modes=case.n_modes, coriolis=case.coriolis)
+    doc["uncoupled"] = {name: sweep_dict(sw) for name, sw in case.uncoupled.items()}
+    return doc
+
+
+def _model_summary(result: AnalysisResult) -> dict:
+    spec = result.spec
+    disk, shaft, an = spec.rotor.disk, spec.rotor.shaft, spec.analysis
+    return {
+        "n_blades": disk.n_blades,
+        "n_mode_pairs": disk.n_modes,
+        "disk_frequency_hz": disk.frequency_hz.tolist(),
+        "shaft_kind": shaft.kind,
+        "shaft_EI_N_m2": shaft.ei_n_m2,
+        "shaft_length_m": shaft.length_m,
+        "disk_mass_kg": disk.total_mass_kg,
+        "polar_inertia_kg_m2": disk.polar_inertia_kg_m2,
+        "diametral_inertia_kg_m2": disk.diametral_inertia_kg_m2,
+        "coriolis": an.coriolis,
+        "centrifugal_stiffening": an.centrifugal_stiffening,
+        "engine_orders": list(an.engine_orders),
+    }
+
+
+def results_document(result: AnalysisResult) -> dict:
+    """The ``results.json`` document of an analysis (contract keys, then extensions)."""
+    out = sweep_dict(result.campbell)
+    out["coordinates"] = list(result.campbell.coordinates)
+    out["resonances"] = [asdict(r) for r in result.resonances]
+    if result.uncoupled.items():
+        out["uncoupled"] = {name: sweep_dict(sw) for name, sw in result.uncoupled.items()}
+    if result.stiffness_cases:
+        out["stiffness_sweeps"] = [_stiffness_case(c) for c in result.stiffness_cases]
+    out["model"] = _model_summary(result)
+    if result.convergence:
+        first = result.convergence[0]
+        out["convergence"] = {
+            "speed_rad_s": first.speed_rad_s,
+            "frame": "rotating (rigid shaft)",
+            "n_modes": list(range(1, first.frequency_hz.shape[0] + 1)),
+            "frequency_hz": {c.stiffening_source: [_finite(row) for row in c.frequency_hz]
+                             for c in result.convergence},
+        }
+        if result.strip_convergence is not None:
+            strips = result.strip_convergence
+            out["convergence"]["strips"] = {
+                "n_radial_n_tangential": [list(c) for c in strips.counts],
+                "frequency_hz": [_finite(row) for row in strips.frequency_hz],
+            }
+    if result.interference is not None:
+        diagram = result.interference
+        out["interference"] = {
+            "frame": diagram.frame,
+            "speed_rad_s": _finite(diagram.speeds_rad_s),
+            "nodal_diameter": [int(k) for k in diagram.nodal_diameters],
+            "frequency_hz": diagram.frequency_hz.tolist(),
+            "margins": [asdict(m) for m in result.margins],
+        }
+    operating = result.spec.analysis.operating_range_rad_s
+    if operating is not None:
+        low, high = operating
+        out["operating_range_rad_s"] = [low, high]
+        for entry in out["resonances"]:
+            entry["in_operating_range"] = bool(low <= entry["speed_rad_s"] <= high)
     out["units"] = {"speed_rad_s": "rad/s", "frequency_hz": "Hz", "growth_rate_1_s": "1/s",
+                    "growth_rate_tolerance_1_s": "1/s",
                     "stiffness_scale": "factor on the shaft stiffness (on EI for a cantilever)"}
     return out
 
@@ -79,3 +139,24 @@ def write_results(path: str | Path, document: dict) -> Path:
     path = Path(path)
     path.write_text(json.dumps(document, indent=1, allow_nan=False) + "\n", encoding="utf-8")
     return path
+
+
+def write_resonance_table(path: str | Path, result: AnalysisResult) -> Path:
+    """The resonance table as CSV (mode, engine order, speed, frequency, whirl, range)."""
+    operating = result.spec.analysis.operating_range_rad_s
+    low, high = operating or (-np.inf, np.inf)
+    lines = ["mode,engine_order,speed_rad_s,speed_rpm,frequency_hz,whirl,in_operating_range"]
+    for r in result.resonances:
+        lines.append(f"{r.mode},{r.order},{r.speed_rad_s:.4f},{r.speed_rad_s * 30 / np.pi:.2f},"
+                     f"{r.frequency_hz:.4f},{r.whirl},"
+                     f"{'' if operating is None else low <= r.speed_rad_s <= high}")
+    path = Path(path)
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def write_analysis(out_dir: str | Path, result: AnalysisResult) -> None:
+    """``results.json`` and ``resonances.csv`` of an analysis into ``out_dir``."""
+    out = Path(out_dir)
+    write_resonance_table(out / "resonances.csv", result)
+    write_results(out / "results.json", results_document(result))

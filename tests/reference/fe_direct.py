@@ -9,7 +9,7 @@ fields and the free DOFs::
     M = B^T (Mc x I3) B,   G = 2 Omega B^T (Mc x S) B,
     K = K_elastic + K_shaft + Omega^2 K_sigma - Omega^2 (B^T (Mc x P) B + H)
 
-(``H``: the Hessian of the centrifugal second-order terms, physics.md), all sparse. The
+(``H``: the Hessian of the centrifugal second-order terms, theory note), all sparse. The
 lowest eigenvalues come from ARPACK in shift-invert mode on the first-order form. Used to
 check the reduced coupled model (:mod:`bladeshaft.assembly`) against a solve with no modal
 truncation.
@@ -22,8 +22,8 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import LinearOperator, eigs, splu
 from threadpoolctl import threadpool_limits
 
-from ..model import rotation_z
-from .cyclic import CyclicSector, FullAnnulus, sector_shift
+from bladeshaft.fe.cyclic import CyclicSector, FullAnnulus, sector_shift
+from bladeshaft.symmetry import rotation_z
 
 __all__ = ["annulus_vector_matrix", "direct_rotating_eigen", "direct_rotating_matrices",
            "harmonic1_rotating_eigen", "harmonic1_rotating_matrices",
@@ -198,7 +198,7 @@ def harmonic1_rotating_matrices(sector: CyclicSector, annulus: FullAnnulus, shaf
     -------
     (M, G, K) : complex sparse matrices of order 2 + n_q
     """
-    from .cyclic import cyclic_transform
+    from bladeshaft.fe.cyclic import cyclic_transform
 
     n_sec = sector.n_sectors
     t, _ = cyclic_transform(sector, 1)

@@ -1,0 +1,134 @@
+"""Where excitation meets a natural frequency: engine-order crossings, interference margins.
+
+:func:`resonances` reads the crossings of the tracked curves of a Campbell sweep with the
+engine-order lines ``k Omega``; :func:`interference_margins` the frequency margin of the
+nearest mode to each engine order on the interference (ZZENF) diagram.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import ModelError
+from .sweep import Sweep
+from .symmetry import engine_order_nodal_diameter
+
+__all__ = ["Resonance", "resonances", "InterferenceMargin", "interference_margins"]
+
+
+@dataclass(frozen=True)
+class Resonance:
+    """A crossing of a tracked mode with the engine-order line ``order * Omega``.
+
+    Attributes
+    ----------
+    mode : int
+        Tracked curve number (1-based).
+    order : int
+        Engine order k.
+    speed_rad_s, frequency_hz : float
+        Crossing point, linearly interpolated between the two bracketing sweep points.
+    whirl : str
+        Whirl of the mode at the nearer sweep point (whirl belongs to a point of a curve,
+        not to the curve: a branch can change whirl through a veering).
+    """
+
+    mode: int
+    order: int
+    speed_rad_s: float
+    frequency_hz: float
+    whirl: str
+
+
+def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
+    """Crossings of every tracked mode with the lines ``k Omega`` in the sweep's frame.
+
+    In the fixed frame (the paper's Fig. 13) ``k Omega`` is an excitation fixed in space at
+    that frequency (unbalance for k = 1, shaft-borne forcing); in the rotating frame it is
+    what the blades see of a stationary k-lobed flow distortion, which drives only the
+    nodal diameters ``k mod N`` (read those on the interference diagram). The crossing
+    speed is interpolated linearly between sweep points: its error shrinks with the square
+    of the speed step. Sorted by speed, then order.
+    """
+    if sweep.parameter_name != "speed_rad_s":
+        raise ModelError("resonances need a speed sweep")
+    speeds = sweep.speed_rad_s
+    omega = 2 * np.pi * sweep.frequency_hz
+    whirl = sweep.whirl
+    out = []
+    for k in engine_orders:
+        gap = omega - k * speeds[:, None]  # (K, n)
+        lo, hi = gap[:-1], gap[1:]
+        crossing = ((lo > 0) & (hi <= 0)) | ((lo < 0) & (hi >= 0))
+        crossing &= (omega[:-1] > 0) & (omega[1:] > 0)  # a divergent (zero-frequency) root
+        for i, mode in zip(*np.nonzero(crossing), strict=True):
+            t = lo[i, mode] / (lo[i, mode] - hi[i, mode])
+            speed = speeds[i] + t * (speeds[i + 1] - speeds[i])
+            out.append(Resonance(mode=int(mode) + 1, order=int(k), speed_rad_s=float(speed),
+                                 frequency_hz=float(k * speed / (2 * np.pi)),
+                                 whirl=str(whirl[i if t < 0.5 else i + 1, mode])))
+    return sorted(out, key=lambda r: (r.speed_rad_s, r.order))
+
+
+@dataclass(frozen=True)
+class InterferenceMargin:
+    """Nearest natural frequency to an engine-order excitation on the interference diagram.
+
+    Attributes
+    ----------
+    order : int
+        Engine order k; it excites ``nodal_diameter = min(k mod N, N - k mod N)``.
+    nodal_diameter, family : int
+        Where the nearest mode is (family numbered from 1 by frequency).
+    speed_rad_s, excitation_hz, frequency_hz : float
+        Spin speed, ``k Omega / 2 pi`` and the mode's rotating-frame frequency.
+    margin_percent : float
+        ``100 (frequency - excitation) / excitation``: negative means the mode lies below
+        the excitation.
+    """
+
+    order: int
+    nodal_diameter: int
+    family: int
+    speed_rad_s: float
+    excitation_hz: float
+    frequency_hz: float
+    margin_percent: float
+
+
+def interference_margins(frequency_hz: np.ndarray, nodal_diameters: Sequence[int],
+                         n_blades: int, speed_rad_s: float,
+                         engine_orders: Sequence[int]) -> list[InterferenceMargin]:
+    """Frequency margin of the nearest mode to every engine order at one speed.
+
+    Parameters
+    ----------
+    frequency_hz : (n_nd, n_families) array
+        Rotating-frame frequencies per nodal diameter [Hz] (an interference diagram row).
+    nodal_diameters : sequence of int
+        The nodal diameter of each row.
+    n_blades : int
+        Sector count N, for the aliasing of engine orders onto nodal diameters.
+    speed_rad_s : float
+        Spin speed (> 0).
+    engine_orders : sequence of int
+    """
+    if speed_rad_s <= 0:
+        raise ModelError("interference margins need a positive speed")
+    rows = {int(nd): i for i, nd in enumerate(nodal_diameters)}
+    out = []
+    for k in engine_orders:
+        nd = engine_order_nodal_diameter(k, n_blades)
+        if nd not in rows:
+            continue
+        excitation = k * speed_rad_s / (2 * np.pi)
+        freqs = np.asarray(frequency_hz)[rows[nd]]
+        j = int(np.argmin(np.abs(freqs - excitation)))
+        out.append(InterferenceMargin(
+            order=int(k), nodal_diameter=nd, family=j + 1, speed_rad_s=float(speed_rad_s),
+            excitation_hz=float(excitation), frequency_hz=float(freqs[j]),
+            margin_percent=float(100 * (freqs[j] - excitation) / excitation)))
+    return out
