@@ -1,0 +1,146 @@
+"""A shaft of hollow circular beam elements between consecutive stations.
+
+Global coordinates are station-major, four per station (:data:`STATION_DOFS`), 4n in all;
+element ``e`` joins stations ``e`` and ``e + 1``. The element matrices are those of
+:mod:`bladeshaft.shaft.elements`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .._validate import as_positive_float, readonly
+from ..errors import ModelError
+from ._checks import as_flag, as_increasing, as_per_element
+from .elements import ElementMatrices, _element_arrays, poisson_ratio
+
+__all__ = ["STATION_DOFS", "BeamShaft", "assemble_elements"]
+
+STATION_DOFS = ("u", "v", "phi_x", "phi_y")
+"""Coordinates of a station in matrix order: m, m, rad, rad (``phi_y = du/dz``,
+``phi_x = -dv/dz``)."""
+
+
+def assemble_elements(element_arrays: np.ndarray) -> np.ndarray:
+    """Scatter ``(ne, 8, 8)`` element matrices on a chain of ``ne + 1`` stations (4 each)."""
+    ne = element_arrays.shape[0]
+    out = np.zeros((4 * (ne + 1), 4 * (ne + 1)))
+    for e in range(ne):
+        out[4 * e:4 * e + 8, 4 * e:4 * e + 8] += element_arrays[e]
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class BeamShaft:
+    """A shaft of hollow circular beam elements, one between each pair of stations.
+
+    Parameters
+    ----------
+    positions_m : (n,) array
+        Axial positions of the stations [m], strictly increasing, n >= 2.
+    outer_diameter_m, inner_diameter_m : float or (n - 1,) array
+        Diameters of each element [m] (a scalar applies to all); ``0 <= inner < outer``.
+    youngs_modulus_pa, shear_modulus_pa : float
+        ``E`` and ``G`` [Pa]; Poisson's ratio ``E / (2 G) - 1`` must not exceed 0.5.
+    density_kg_m3 : float
+        Density [kg/m^3].
+    shear : bool
+        Timoshenko elements (default) or Euler-Bernoulli (``False``); rotary inertia and
+        the gyroscopic matrix are kept in both.
+    rotary_inertia : bool
+        ``False`` drops the sections' rotary inertia and gyroscopic matrix (the textbook
+        beam, for comparisons). Default ``True``.
+
+    Attributes
+    ----------
+    mass, stiffness, gyroscopic, damping : (4n, 4n) arrays
+        Global matrices in station-major order of :data:`STATION_DOFS` (read-only). The
+        shaft's velocity term is ``damping + speed_rad_s * gyroscopic``; ``damping`` is
+        zero (no internal damping).
+    """
+
+    positions_m: np.ndarray
+    outer_diameter_m: np.ndarray | float
+    inner_diameter_m: np.ndarray | float
+    youngs_modulus_pa: float
+    shear_modulus_pa: float
+    density_kg_m3: float
+    shear: bool = True
+    rotary_inertia: bool = True
+    mass: np.ndarray = field(init=False, repr=False)
+    stiffness: np.ndarray = field(init=False, repr=False)
+    gyroscopic: np.ndarray = field(init=False, repr=False)
+    damping: np.ndarray = field(init=False, repr=False)
+    shear_parameters: np.ndarray = field(init=False, repr=False)
+    shear_coefficients: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        set_ = object.__setattr__
+        positions = as_increasing(self.positions_m, name="shaft.positions_m")
+        ne = positions.size - 1
+        outer = as_per_element(self.outer_diameter_m, name="shaft.outer_diameter_m",
+                               n_elements=ne, positive=True)
+        inner = as_per_element(self.inner_diameter_m, name="shaft.inner_diameter_m",
+                               n_elements=ne, nonnegative=True)
+        bad = np.flatnonzero(inner >= outer)
+        if bad.size:
+            e = int(bad[0])
+            raise ModelError(f"shaft.inner_diameter_m must be smaller than "
+                             f"shaft.outer_diameter_m in every element; element {e} has "
+                             f"inner {inner[e]:g} m >= outer {outer[e]:g} m")
+        for key in ("youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3"):
+            set_(self, key, as_positive_float(getattr(self, key), name=f"shaft.{key}"))
+        poisson_ratio(self.youngs_modulus_pa, self.shear_modulus_pa)
+        set_(self, "shear", as_flag(self.shear, name="shaft.shear"))
+        set_(self, "rotary_inertia", as_flag(self.rotary_inertia, name="shaft.rotary_inertia"))
+        set_(self, "positions_m", positions)
+        set_(self, "outer_diameter_m", outer)
+        set_(self, "inner_diameter_m", inner)
+        mass, stiffness, gyro, phi, kappa = _element_arrays(
+            np.diff(positions), outer, inner, self.youngs_modulus_pa, self.shear_modulus_pa,
+            self.density_kg_m3, shear=self.shear, rotary_inertia=self.rotary_inertia)
+        set_(self, "mass", readonly(assemble_elements(mass)))
+        set_(self, "stiffness", readonly(assemble_elements(stiffness)))
+        set_(self, "gyroscopic", readonly(assemble_elements(gyro)))
+        set_(self, "damping", readonly(np.zeros_like(self.mass)))
+        set_(self, "shear_parameters", readonly(phi))
+        set_(self, "shear_coefficients", readonly(kappa))
+        set_(self, "_elements", (readonly(mass), readonly(stiffness), readonly(gyro)))
+
+    @property
+    def n_stations(self) -> int:
+        return int(self.positions_m.size)
+
+    @property
+    def n_elements(self) -> int:
+        return int(self.positions_m.size - 1)
+
+    @property
+    def lengths_m(self) -> np.ndarray:
+        """Element lengths [m], ``diff(positions_m)``."""
+        return readonly(np.diff(self.positions_m))
+
+    @property
+    def poisson_ratio(self) -> float:
+        """``E / (2 G) - 1``, the value Cowper's shear coefficient uses."""
+        return poisson_ratio(self.youngs_modulus_pa, self.shear_modulus_pa)
+
+    @property
+    def total_mass_kg(self) -> float:
+        """``sum rho A L`` over the elements."""
+        do, di = self.outer_diameter_m, self.inner_diameter_m
+        return float(np.sum(self.density_kg_m3 * np.pi * (do**2 - di**2) / 4 * self.lengths_m))
+
+    def element(self, index: int) -> ElementMatrices:
+        """The 8 x 8 matrices of element ``index`` (stations ``index``, ``index + 1``)."""
+        if isinstance(index, bool) or not isinstance(index, int | np.integer) or not (
+            0 <= index < self.n_elements
+        ):
+            raise ModelError(f"element index must be an integer 0..{self.n_elements - 1}; "
+                             f"got {index!r}")
+        mass, stiffness, gyro = self._elements
+        return ElementMatrices(mass[index], stiffness[index], gyro[index],
+                               float(self.shear_parameters[index]),
+                               float(self.shear_coefficients[index]))

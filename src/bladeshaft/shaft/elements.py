@@ -1,0 +1,268 @@
+r"""Matrices of one hollow circular shaft element (Timoshenko or Euler-Bernoulli), 8 x 8.
+
+Coordinates
+-----------
+Local order ``u1, v1, phi_x1, phi_y1, u2, v2, phi_x2, phi_y2`` (m, m, rad, rad): the two end
+stations of an element of length ``L`` along ``+z``, with the beam convention
+``phi_y = du/dz``, ``phi_x = -dv/dz`` (for a Timoshenko beam the rotations are those of
+the cross-section, and shear adds ``du/dz - phi_y``). The fixed-frame equation of the
+element is ``M q'' + Omega G q' + K q = f``.
+
+Formulation (Nelson 1980; Friswell, Penny, Garvey & Lees, *Dynamics of Rotating Machines*,
+2010, Sec. 5.4)
+-------------------------------------------------------------------------------------
+Section: ``A = pi (do^2 - di^2) / 4``, ``I = pi (do^4 - di^4) / 64``, polar ``J = 2 I``.
+Shear parameter ``Phi = 12 E I / (kappa G A L^2)`` (``Phi = 0`` for Euler-Bernoulli), with
+Cowper's (1966) shear coefficient of a hollow circle, ``r = di / do``,
+
+    kappa = 6 (1 + nu) (1 + r^2)^2 / ((7 + 6 nu) (1 + r^2)^2 + (20 + 12 nu) r^2),
+
+and Poisson's ratio from the two moduli, ``nu = E / (2 G) - 1`` (exactly as ROSS does).
+
+Each bending plane carries the classical 4 x 4 matrices in ``(w1, theta1, w2, theta2)``,
+``theta = dw/dz``::
+
+    K_p  = E I / ((1 + Phi) L^3) [[ 12,  6L,          -12,  6L         ],
+                                  [ 6L,  (4 + Phi)L^2, -6L,  (2 - Phi)L^2],
+                                  [-12, -6L,           12, -6L         ],
+                                  [ 6L,  (2 - Phi)L^2, -6L,  (4 + Phi)L^2]]
+
+    Mt_p = rho A L / (1 + Phi)^2 [[ m1,  m2,  m3, -m4],
+                                  [ m2,  m5,  m4, -m6],
+                                  [ m3,  m4,  m1, -m2],
+                                  [-m4, -m6, -m2,  m5]]
+        m1 = 13/35 + 7 Phi/10 + Phi^2/3        m2 = (11/210 + 11 Phi/120 + Phi^2/24) L
+        m3 = 9/70 + 3 Phi/10 + Phi^2/6         m4 = (13/420 + 3 Phi/40 + Phi^2/24) L
+        m5 = (1/105 + Phi/60 + Phi^2/120) L^2  m6 = (1/140 + Phi/60 + Phi^2/120) L^2
+
+    Mr_p = rho I / ((1 + Phi)^2 L) [[ r1,  r2, -r1,  r2],
+                                    [ r2,  r3, -r2,  r4],
+                                    [-r1, -r2,  r1, -r2],
+                                    [ r2,  r4, -r2,  r3]]
+        r1 = 6/5    r2 = (1/10 - Phi/2) L
+        r3 = (2/15 + Phi/6 + Phi^2/3) L^2      r4 = (-1/30 - Phi/6 + Phi^2/6) L^2
+
+``Mr_p = rho I int N_theta^T N_theta dz`` is the rotary inertia, ``N_theta`` the rotation's
+shape functions. The xz plane is ``(u, phi_y)`` as it stands, ``p_y = T_y q =
+(u1, phi_y1, u2, phi_y2)``; the yz plane has ``theta = -phi_x``, and is written
+``p_x = T_x q = (-v1, phi_x1, -v2, phi_x2)`` so that ``phi_x = N_theta p_x`` (and
+``v = -N_w p_x``). Then::
+
+    M = T_y^T (Mt_p + Mr_p) T_y + T_x^T (Mt_p + Mr_p) T_x
+    K = T_y^T K_p T_y + T_x^T K_p T_x
+    G = 2 (T_x^T Mr_p T_y - T_y^T Mr_p T_x)
+
+The gyroscopic matrix follows from the kinetic energy ``-Omega rho J int phi_x phi_y' dz``
+of the spinning sections, ``J = 2 I``: it is skew, and on a rigid tilt of the element it
+reduces to a rigid disk of polar inertia ``rho J L`` with ``+Ip`` in its
+``(phi_x, phi_y)`` entry (moment equations ``Id phi_x'' + Omega Ip phi_y' = ...``,
+``Id phi_y'' - Omega Ip phi_x' = ...``), the sign of :class:`~bladeshaft.shaft.RigidDisk`.
+Entry by entry these are the cylindrical-element matrices of ROSS 3.x
+(``ross.ShaftElement``, lateral coordinates ``x, y, alpha, beta`` = ``u, v, phi_x, phi_y``).
+
+``rotary_inertia=False`` drops ``Mr_p`` and with it ``G`` (both come from the spinning
+sections' rotational kinetic energy): the textbook beam, for comparisons only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import as_positive_float, readonly
+from ..errors import ModelError
+from ._checks import as_flag
+
+__all__ = [
+    "LOCAL_DOFS",
+    "ElementMatrices",
+    "element_matrices",
+    "poisson_ratio",
+    "section_properties",
+    "shear_coefficient",
+]
+
+LOCAL_DOFS = ("u1", "v1", "phi_x1", "phi_y1", "u2", "v2", "phi_x2", "phi_y2")
+"""Names of an element's coordinates in matrix order (m, m, rad, rad per station)."""
+
+# Signed selections of the two bending planes from the element vector (module docstring).
+_T_Y = np.zeros((4, 8))
+_T_Y[[0, 1, 2, 3], [0, 3, 4, 7]] = 1.0          # (u1, phi_y1, u2, phi_y2)
+_T_X = np.zeros((4, 8))
+_T_X[[0, 1, 2, 3], [1, 2, 5, 6]] = [-1.0, 1.0, -1.0, 1.0]   # (-v1, phi_x1, -v2, phi_x2)
+
+
+def poisson_ratio(youngs_modulus_pa: float, shear_modulus_pa: float) -> float:
+    """``nu = E / (2 G) - 1`` of an isotropic material.
+
+    Raises
+    ------
+    ModelError
+        If a modulus is not a positive number, or ``nu > 0.5`` (``G < E / 3``).
+    """
+    e = as_positive_float(youngs_modulus_pa, name="youngs_modulus_pa")
+    g = as_positive_float(shear_modulus_pa, name="shear_modulus_pa")
+    nu = e / (2.0 * g) - 1.0
+    if nu > 0.5:
+        raise ModelError(f"shear_modulus_pa must be >= youngs_modulus_pa / 3 (Poisson's ratio "
+                         f"E / (2 G) - 1 <= 0.5); got E = {e:g} Pa, G = {g:g} Pa, nu = {nu:g}")
+    return nu
+
+
+def shear_coefficient(outer_diameter_m, inner_diameter_m, poisson: float):
+    """Cowper's (1966) shear coefficient of a hollow circular section.
+
+    ``kappa = 6 (1 + nu) (1 + r^2)^2 / ((7 + 6 nu) (1 + r^2)^2 + (20 + 12 nu) r^2)`` with
+    ``r = di / do``: ``6 (1 + nu) / (7 + 6 nu)`` for a solid section, ``2 (1 + nu) /
+    (4 + 3 nu)`` in the thin-walled limit. Broadcasts over arrays of diameters.
+    """
+    r = np.asarray(inner_diameter_m, dtype=float) / np.asarray(outer_diameter_m, dtype=float)
+    r2 = r * r
+    r12 = (1.0 + r2) ** 2
+    nu = poisson
+    return 6.0 * r12 * (1.0 + nu) / (r12 * (7.0 + 6.0 * nu) + r2 * (20.0 + 12.0 * nu))
+
+
+def section_properties(outer_diameter_m, inner_diameter_m):
+    """Area ``pi (do^2 - di^2) / 4`` [m^2] and second moment ``pi (do^4 - di^4) / 64`` [m^4]."""
+    do = np.asarray(outer_diameter_m, dtype=float)
+    di = np.asarray(inner_diameter_m, dtype=float)
+    return np.pi * (do**2 - di**2) / 4.0, np.pi * (do**4 - di**4) / 64.0
+
+
+def _plane_matrices(length, ei, rho_a, rho_i, phi):
+    """Stiffness, translational and rotary mass of one bending plane, ``(ne, 4, 4)`` each."""
+    ell = length[:, None, None]
+    p = phi[:, None, None]
+    one = np.ones_like(ell)
+    kp = np.block([
+        [12 * one, 6 * ell, -12 * one, 6 * ell],
+        [6 * ell, (4 + p) * ell**2, -6 * ell, (2 - p) * ell**2],
+        [-12 * one, -6 * ell, 12 * one, -6 * ell],
+        [6 * ell, (2 - p) * ell**2, -6 * ell, (4 + p) * ell**2],
+    ]) * (ei[:, None, None] / ((1 + p) * ell**3))
+    m1 = 13 / 35 + 7 * p / 10 + p**2 / 3
+    m2 = (11 / 210 + 11 * p / 120 + p**2 / 24) * ell
+    m3 = 9 / 70 + 3 * p / 10 + p**2 / 6
+    m4 = (13 / 420 + 3 * p / 40 + p**2 / 24) * ell
+    m5 = (1 / 105 + p / 60 + p**2 / 120) * ell**2
+    m6 = (1 / 140 + p / 60 + p**2 / 120) * ell**2
+    mt = np.block([
+        [m1, m2, m3, -m4],
+        [m2, m5, m4, -m6],
+        [m3, m4, m1, -m2],
+        [-m4, -m6, -m2, m5],
+    ]) * (rho_a[:, None, None] * ell / (1 + p) ** 2)
+    r1 = 6 / 5 * one
+    r2 = (1 / 10 - p / 2) * ell
+    r3 = (2 / 15 + p / 6 + p**2 / 3) * ell**2
+    r4 = (-1 / 30 - p / 6 + p**2 / 6) * ell**2
+    mr = np.block([
+        [r1, r2, -r1, r2],
+        [r2, r3, -r2, r4],
+        [-r1, -r2, r1, -r2],
+        [r2, r4, -r2, r3],
+    ]) * (rho_i[:, None, None] / ((1 + p) ** 2 * ell))
+    return kp, mt, mr
+
+
+def _element_arrays(length, outer, inner, youngs, shear_modulus, density, *, shear: bool,
+                    rotary_inertia: bool):
+    """Vectorized element matrices: ``(mass, stiffness, gyroscopic, phi, kappa)``.
+
+    ``length``, ``outer``, ``inner`` are (ne,) arrays of validated values; the matrices are
+    ``(ne, 8, 8)``, ``phi`` and ``kappa`` ``(ne,)`` (``kappa`` NaN without shear).
+    """
+    area, second = section_properties(outer, inner)
+    if shear:
+        kappa = shear_coefficient(outer, inner, poisson_ratio(youngs, shear_modulus))
+        phi = 12.0 * youngs * second / (kappa * shear_modulus * area * length**2)
+    else:
+        kappa = np.full(length.shape, np.nan)
+        phi = np.zeros(length.shape)
+    kp, mt, mr = _plane_matrices(length, youngs * second, density * area, density * second, phi)
+    ty, tx = _T_Y, _T_X
+
+    def both_planes(a):
+        return ty.T @ a @ ty + tx.T @ a @ tx
+
+    if rotary_inertia:
+        mass = both_planes(mt + mr)
+        gyro = 2.0 * (tx.T @ mr @ ty - ty.T @ mr @ tx)
+    else:
+        mass = both_planes(mt)
+        gyro = np.zeros_like(mass)
+    return mass, both_planes(kp), gyro, phi, kappa
+
+
+@dataclass(frozen=True, eq=False)
+class ElementMatrices:
+    """The 8 x 8 matrices of one element, order :data:`LOCAL_DOFS` (read-only).
+
+    Attributes
+    ----------
+    mass : (8, 8) array
+        Consistent translational plus rotary-inertia mass [kg, kg m, kg m^2].
+    stiffness : (8, 8) array
+        Bending (and shear) stiffness [N/m, N/rad, N m/rad].
+    gyroscopic : (8, 8) array
+        Skew gyroscopic matrix; the element's velocity term is ``Omega * gyroscopic``.
+    shear_parameter : float
+        ``Phi = 12 E I / (kappa G A L^2)``; 0 for Euler-Bernoulli.
+    shear_coefficient : float
+        Cowper's ``kappa``; NaN for Euler-Bernoulli (unused).
+    """
+
+    mass: np.ndarray
+    stiffness: np.ndarray
+    gyroscopic: np.ndarray
+    shear_parameter: float
+    shear_coefficient: float
+
+
+def element_matrices(length_m: float, outer_diameter_m: float, inner_diameter_m: float,
+                     youngs_modulus_pa: float, shear_modulus_pa: float, density_kg_m3: float,
+                     *, shear: bool = True, rotary_inertia: bool = True) -> ElementMatrices:
+    """Mass, stiffness and gyroscopic matrices of one hollow circular element.
+
+    Parameters
+    ----------
+    length_m, outer_diameter_m : float
+        Element length and outer diameter [m], > 0.
+    inner_diameter_m : float
+        Inner diameter [m], ``0 <= di < do`` (0: solid).
+    youngs_modulus_pa, shear_modulus_pa : float
+        ``E`` and ``G`` [Pa]; ``nu = E / (2 G) - 1`` must not exceed 0.5.
+    density_kg_m3 : float
+        Density [kg/m^3].
+    shear : bool
+        Timoshenko (shear deformation, default) or Euler-Bernoulli (``False``).
+    rotary_inertia : bool
+        Keep the sections' rotary inertia and gyroscopic matrix (default). ``False`` gives
+        the textbook beam (no rotational kinetic energy), for comparisons.
+
+    Returns
+    -------
+    ElementMatrices
+        The formulas are in the module docstring.
+    """
+    length = as_positive_float(length_m, name="length_m")
+    outer = as_positive_float(outer_diameter_m, name="outer_diameter_m")
+    try:
+        inner = float(inner_diameter_m)
+    except (TypeError, ValueError):
+        raise ModelError(f"inner_diameter_m must be a number; got {inner_diameter_m!r}") from None
+    if not (np.isfinite(inner) and 0.0 <= inner < outer):
+        raise ModelError(f"inner_diameter_m must satisfy 0 <= inner < outer_diameter_m "
+                         f"({outer:g} m); got {inner_diameter_m!r}")
+    youngs = as_positive_float(youngs_modulus_pa, name="youngs_modulus_pa")
+    shear_modulus = as_positive_float(shear_modulus_pa, name="shear_modulus_pa")
+    density = as_positive_float(density_kg_m3, name="density_kg_m3")
+    poisson_ratio(youngs, shear_modulus)
+    mass, stiffness, gyro, phi, kappa = _element_arrays(
+        np.array([length]), np.array([outer]), np.array([inner]), youngs, shear_modulus,
+        density, shear=as_flag(shear, name="shear"),
+        rotary_inertia=as_flag(rotary_inertia, name="rotary_inertia"))
+    return ElementMatrices(readonly(mass[0]), readonly(stiffness[0]), readonly(gyro[0]),
+                           float(phi[0]), float(kappa[0]))
