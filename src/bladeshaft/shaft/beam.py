@@ -75,6 +75,7 @@ class BeamShaft:
     damping: np.ndarray = field(init=False, repr=False)
     shear_parameters: np.ndarray = field(init=False, repr=False)
     shear_coefficients: np.ndarray = field(init=False, repr=False)
+    _element_arrays: tuple = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -107,7 +108,7 @@ class BeamShaft:
         set_(self, "damping", readonly(np.zeros_like(self.mass)))
         set_(self, "shear_parameters", readonly(phi))
         set_(self, "shear_coefficients", readonly(kappa))
-        set_(self, "_elements", (readonly(mass), readonly(stiffness), readonly(gyro)))
+        set_(self, "_element_arrays", (readonly(mass), readonly(stiffness), readonly(gyro)))
 
     @property
     def n_stations(self) -> int:
@@ -140,7 +141,7 @@ class BeamShaft:
         ):
             raise ModelError(f"element index must be an integer 0..{self.n_elements - 1}; "
                              f"got {index!r}")
-        mass, stiffness, gyro = self._elements
+        mass, stiffness, gyro = self._element_arrays
         return ElementMatrices(mass[index], stiffness[index], gyro[index],
                                float(self.shear_parameters[index]),
                                float(self.shear_coefficients[index]))

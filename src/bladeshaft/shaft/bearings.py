@@ -66,7 +66,7 @@ class Bearing:
         set_ = object.__setattr__
         if self.name is not None and not isinstance(self.name, str):
             raise ModelError(f"bearing name must be a string; got {self.name!r}")
-        set_(self, "station", as_station(self.station, name=f"{self._given_label}.station"))
+        set_(self, "station", as_station(self.station, name=f"{self.label}.station"))
         label = self.label
         set_(self, "clamped", as_flag(self.clamped, name=f"{label}.clamped"))
         if self.clamped:
@@ -103,13 +103,9 @@ class Bearing:
         set_(self, "_table", readonly(table))
 
     @property
-    def _given_label(self) -> str:
-        return f"bearing {self.name!r}" if self.name else f"bearing at station {self.station}"
-
-    @property
     def label(self) -> str:
         """How messages name this bearing."""
-        return self._given_label
+        return f"bearing {self.name!r}" if self.name else f"bearing at station {self.station}"
 
     @property
     def is_tabulated(self) -> bool:

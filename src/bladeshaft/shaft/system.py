@@ -15,6 +15,7 @@ The speed-independent pieces are built once by :class:`ShaftSystem`;
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,6 +73,7 @@ class ShaftSystem:
     damping: np.ndarray = field(init=False, repr=False)
     gyroscopic: np.ndarray = field(init=False, repr=False)
     stiffness: np.ndarray = field(init=False, repr=False)
+    _where: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -113,10 +115,10 @@ class ShaftSystem:
         set_(self, "gyroscopic", readonly(gyro[keep]))
         set_(self, "damping", readonly(self.shaft.damping[keep]))
         set_(self, "stiffness", readonly(self.shaft.stiffness[keep]))
-        # position in the reduced matrices of each station's u and v (or -1 if clamped)
+        # position of each station coordinate in the reduced matrices (-1 if clamped)
         where = np.full(4 * n, -1)
         where[free] = np.arange(free.size)
-        set_(self, "_where", where)
+        set_(self, "_where", readonly(where))
 
     @property
     def n_coordinates(self) -> int:
@@ -164,8 +166,9 @@ class ShaftSystem:
         return (self.mass, self.damping + speed * self.gyroscopic + cb, self.stiffness + kb)
 
 
-def station_matrices(shaft: BeamShaft | MatrixShaft, bearings=(), rigid_disks=(),
-                     speed_rad_s: float = 0.0):
+def station_matrices(shaft: BeamShaft | MatrixShaft, bearings: Sequence[Bearing] = (),
+                     rigid_disks: Sequence[RigidDisk] = (), speed_rad_s: float = 0.0,
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(M, C, K, free)`` of a shaft with bearings and rigid disks at one speed.
 
     ``C`` includes ``speed_rad_s * G`` and the bearings' damping, ``K`` the bearings'
