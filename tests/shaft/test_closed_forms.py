@@ -27,9 +27,9 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 from scipy.optimize import brentq
-from shaft_helpers import STEEL, complex_modes, fitted_slope, forward_fraction, keep
 
 from bladeshaft.shaft import BeamShaft, Bearing, ShaftSystem, section_properties, shear_coefficient
+from tests.shaft.shaft_helpers import STEEL, complex_modes, fitted_slope, forward_fraction, keep
 
 E, G, RHO = STEEL["youngs_modulus_pa"], STEEL["shear_modulus_pa"], STEEL["density_kg_m3"]
 MESHES = (4, 8, 16, 32)

@@ -39,9 +39,9 @@ def beam(**changes):
     ({"inner_diameter_m": -0.01}, r"shaft\.inner_diameter_m must be >= 0"),
     ({"outer_diameter_m": [0.05, 0.05, 0.05]}, r"shaft\.outer_diameter_m must have shape 2"),
     ({"inner_diameter_m": [0.01]}, r"shaft\.inner_diameter_m must have shape 2"),
-    ({"youngs_modulus_pa": 0.0}, r"shaft\.youngs_modulus_pa must be a finite number > 0"),
-    ({"shear_modulus_pa": -1.0}, r"shaft\.shear_modulus_pa must be a finite number > 0"),
-    ({"density_kg_m3": 0.0}, r"shaft\.density_kg_m3 must be a finite number > 0"),
+    ({"youngs_modulus_pa": 0.0}, r"shaft\.youngs_modulus_pa must be > 0"),
+    ({"shear_modulus_pa": -1.0}, r"shaft\.shear_modulus_pa must be > 0"),
+    ({"density_kg_m3": 0.0}, r"shaft\.density_kg_m3 must be > 0"),
     ({"shear_modulus_pa": 60e9}, r"shear_modulus_pa must be >= youngs_modulus_pa / 3"),
     ({"shear": 1}, r"shaft\.shear must be True or False"),
 ])
@@ -53,7 +53,7 @@ def test_beam_shaft_refuses(changes, match):
 def test_element_refuses_inner_not_below_outer():
     with pytest.raises(ModelError, match=r"inner_diameter_m must satisfy 0 <= inner < outer"):
         element_matrices(0.1, 0.05, 0.05, 211e9, 81.2e9, 7810.0)
-    with pytest.raises(ModelError, match=r"length_m must be a finite number > 0"):
+    with pytest.raises(ModelError, match=r"length_m must be > 0"):
         element_matrices(0.0, 0.05, 0.0, 211e9, 81.2e9, 7810.0)
 
 

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from shaft_helpers import STEEL, complex_modes, forward_fraction
 
 from bladeshaft.shaft import (
     BeamShaft,
@@ -28,6 +27,7 @@ from bladeshaft.shaft import (
     section_properties,
     station_matrices,
 )
+from tests.shaft.shaft_helpers import STEEL, complex_modes, forward_fraction
 
 E, G, RHO = STEEL["youngs_modulus_pa"], STEEL["shear_modulus_pa"], STEEL["density_kg_m3"]
 

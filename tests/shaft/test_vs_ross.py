@@ -31,9 +31,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shaft_helpers import complex_modes, orbit_sense
 
 from bladeshaft.shaft import BeamShaft, Bearing, RigidDisk, ShaftSystem
+from tests.shaft.shaft_helpers import complex_modes, orbit_sense
 
 DATA = json.loads((Path(__file__).parents[1] / "data" / "ross_reference.json").read_text())
 VARIANTS = ("euler_bernoulli", "timoshenko")
