@@ -16,7 +16,7 @@ import numpy as np
 from .errors import ModelError
 
 __all__ = ["as_array", "as_float", "as_positive_float", "as_int", "as_bool", "as_choice",
-           "as_strips", "readonly"]
+           "as_increasing", "as_strips", "readonly"]
 
 
 def _is_bool(value) -> bool:
@@ -147,6 +147,19 @@ def readonly(value) -> np.ndarray:
     """A read-only copy of ``value``."""
     arr = np.array(value, copy=True)
     arr.setflags(write=False)
+    return arr
+
+
+def as_increasing(value, *, name: str, min_size: int = 1) -> np.ndarray:
+    """A read-only 1-D float array of at least ``min_size`` strictly increasing entries."""
+    arr = as_array(value, name=name, shape=(None,))
+    if arr.size < min_size:
+        raise ModelError(f"{name} must hold at least {min_size} value(s); got {arr.size}")
+    step = np.diff(arr)
+    if np.any(step <= 0):
+        i = int(np.flatnonzero(step <= 0)[0])
+        raise ModelError(f"{name} must be strictly increasing; entry {i + 1} "
+                         f"({arr[i + 1]:g}) does not exceed entry {i} ({arr[i]:g})")
     return arr
 
 

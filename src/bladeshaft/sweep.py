@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ._validate import as_array
+from ._validate import as_increasing
 from .assembly import coefficients
 from .errors import ModelError
 from .model import BladedDisk, Rotor, Shaft
@@ -224,15 +224,6 @@ def _sweep(sol: BatchSolution, parameter, parameter_name, speeds, mass, frame,
     )
 
 
-def _increasing(values, name: str) -> np.ndarray:
-    arr = as_array(values, name=name, shape=(None,))
-    if arr.size == 0:
-        raise ModelError(f"{name} must hold at least one value")
-    if arr.size > 1 and np.any(np.diff(arr) <= 0):
-        raise ModelError(f"{name} must be strictly increasing")
-    return arr
-
-
 def campbell(
     rotor: Rotor,
     speeds_rad_s: Sequence[float],
@@ -253,7 +244,7 @@ def campbell(
         ``frame``, ``coriolis``, ``centrifugal_stiffening``, ``stiffening_source`` of
         :func:`bladeshaft.assembly.assemble`.
     """
-    speeds = _increasing(speeds_rad_s, "speeds_rad_s")
+    speeds = as_increasing(speeds_rad_s, name="speeds_rad_s")
     poly = coefficients(rotor, **assembly_options)
     sol = solve_batch(*poly.batch(speeds))
     if progress is not None:
@@ -276,7 +267,7 @@ def stiffness_sweep(
     if rotor.shaft.is_rigid:
         raise ModelError("a stiffness sweep needs a flexible shaft (kind 'cantilever' or "
                          "'matrix')")
-    factors = _increasing(scales, "stiffness scale")
+    factors = as_increasing(scales, name="stiffness scale")
     if np.any(factors <= 0):
         raise ModelError("stiffness scale values must be > 0")
     poly = coefficients(rotor, **assembly_options)

@@ -43,7 +43,7 @@ def beam(**changes):
     ({"shear_modulus_pa": -1.0}, r"shaft\.shear_modulus_pa must be > 0"),
     ({"density_kg_m3": 0.0}, r"shaft\.density_kg_m3 must be > 0"),
     ({"shear_modulus_pa": 60e9}, r"shear_modulus_pa must be >= youngs_modulus_pa / 3"),
-    ({"shear": 1}, r"shaft\.shear must be True or False"),
+    ({"shear": 1}, r"shaft\.shear must be true or false"),
 ])
 def test_beam_shaft_refuses(changes, match):
     with pytest.raises(ModelError, match=match):
@@ -68,7 +68,7 @@ def test_element_refuses_inner_not_below_outer():
     ({"kxx": 1e6, "speeds_rad_s": [0.0]}, r"speeds_rad_s must hold at least 2"),
     ({"kxx": np.inf}, r"\.kxx must be finite"),
     ({"clamped": True, "kxx": 1e6}, r"is clamped: give no coefficients or speeds; got \['kxx'\]"),
-    ({"clamped": "yes"}, r"\.clamped must be True or False"),
+    ({"clamped": "yes"}, r"\.clamped must be true or false"),
 ])
 def test_bearing_refuses(kwargs, match):
     with pytest.raises(ModelError, match=match):
@@ -102,8 +102,8 @@ def test_rigid_disk_refuses_negative_inertia():
 
 def test_station_out_of_range():
     shaft = beam()
-    with pytest.raises(ModelError, match=r"bearings\[1\]\.station \(3 stations\) must be a "
-                                         r"station index 0\.\.2; got 3"):
+    with pytest.raises(ModelError, match=r"bearings\[1\]\.station \(3 stations\) must be an "
+                                         r"integer in 0 \.\.\. 2; got 3"):
         station_matrices(shaft, [Bearing(0, kxx=1.0), Bearing(3, kxx=1.0)])
     with pytest.raises(ModelError, match=r"rigid_disks\[0\]\.station \(3 stations\) must be"):
         station_matrices(shaft, rigid_disks=[RigidDisk(7, 1.0, 0.1, 0.1)])

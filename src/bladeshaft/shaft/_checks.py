@@ -8,44 +8,6 @@ from .._validate import as_array
 from ..errors import ModelError
 
 
-def as_flag(value, *, name: str) -> bool:
-    """A genuine boolean (``True``/``False``, numpy booleans included)."""
-    if not isinstance(value, bool | np.bool_):
-        raise ModelError(f"{name} must be True or False; got {value!r}")
-    return bool(value)
-
-
-def as_index(value, *, name: str, size: int) -> int:
-    """An integer index ``0 <= value < size`` (booleans refused)."""
-    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
-        raise ModelError(f"{name} must be an integer station index; got {value!r}")
-    if not 0 <= int(value) < size:
-        raise ModelError(f"{name} must be a station index 0..{size - 1}; got {int(value)}")
-    return int(value)
-
-
-def as_station(value, *, name: str) -> int:
-    """A nonnegative integer station index (its upper bound is checked on assembly)."""
-    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
-        raise ModelError(f"{name} must be an integer station index; got {value!r}")
-    if int(value) < 0:
-        raise ModelError(f"{name} must be a station index >= 0; got {int(value)}")
-    return int(value)
-
-
-def as_increasing(value, *, name: str, min_size: int = 2) -> np.ndarray:
-    """A read-only 1-D float array of at least ``min_size`` strictly increasing entries."""
-    arr = as_array(value, name=name, shape=(None,))
-    if arr.size < min_size:
-        raise ModelError(f"{name} must hold at least {min_size} values; got {arr.size}")
-    step = np.diff(arr)
-    if np.any(step <= 0):
-        i = int(np.flatnonzero(step <= 0)[0])
-        raise ModelError(f"{name} must be strictly increasing; entry {i + 1} "
-                         f"({arr[i + 1]:g}) does not exceed entry {i} ({arr[i]:g})")
-    return arr
-
-
 def as_per_element(value, *, name: str, n_elements: int, positive: bool = False,
                    nonnegative: bool = False) -> np.ndarray:
     """One value per element: a scalar is broadcast, an array must have ``n_elements``."""

@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_positive_float, readonly
+from .._validate import as_bool, as_increasing, as_int, as_positive_float, readonly
 from ..errors import ModelError
-from ._checks import as_flag, as_increasing, as_per_element
+from ._checks import as_per_element
 from .elements import ElementMatrices, _element_arrays, poisson_ratio
 
 __all__ = ["STATION_DOFS", "BeamShaft", "assemble_elements"]
@@ -79,7 +79,7 @@ class BeamShaft:
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
-        positions = as_increasing(self.positions_m, name="shaft.positions_m")
+        positions = as_increasing(self.positions_m, name="shaft.positions_m", min_size=2)
         ne = positions.size - 1
         outer = as_per_element(self.outer_diameter_m, name="shaft.outer_diameter_m",
                                n_elements=ne, positive=True)
@@ -94,8 +94,8 @@ class BeamShaft:
         for key in ("youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3"):
             set_(self, key, as_positive_float(getattr(self, key), name=f"shaft.{key}"))
         poisson_ratio(self.youngs_modulus_pa, self.shear_modulus_pa)
-        set_(self, "shear", as_flag(self.shear, name="shaft.shear"))
-        set_(self, "rotary_inertia", as_flag(self.rotary_inertia, name="shaft.rotary_inertia"))
+        set_(self, "shear", as_bool(self.shear, name="shaft.shear"))
+        set_(self, "rotary_inertia", as_bool(self.rotary_inertia, name="shaft.rotary_inertia"))
         set_(self, "positions_m", positions)
         set_(self, "outer_diameter_m", outer)
         set_(self, "inner_diameter_m", inner)
@@ -136,11 +136,7 @@ class BeamShaft:
 
     def element(self, index: int) -> ElementMatrices:
         """The 8 x 8 matrices of element ``index`` (stations ``index``, ``index + 1``)."""
-        if isinstance(index, bool) or not isinstance(index, int | np.integer) or not (
-            0 <= index < self.n_elements
-        ):
-            raise ModelError(f"element index must be an integer 0..{self.n_elements - 1}; "
-                             f"got {index!r}")
+        index = as_int(index, name="element index", minimum=0, maximum=self.n_elements - 1)
         mass, stiffness, gyro = self._element_arrays
         return ElementMatrices(mass[index], stiffness[index], gyro[index],
                                float(self.shear_parameters[index]),

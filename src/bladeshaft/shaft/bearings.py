@@ -15,9 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_array, readonly
+from .._validate import as_array, as_bool, as_increasing, as_int, readonly
 from ..errors import ModelError
-from ._checks import as_flag, as_increasing, as_station
 
 __all__ = ["COEFFICIENTS", "Bearing", "RigidDisk"]
 
@@ -66,9 +65,9 @@ class Bearing:
         set_ = object.__setattr__
         if self.name is not None and not isinstance(self.name, str):
             raise ModelError(f"bearing name must be a string; got {self.name!r}")
-        set_(self, "station", as_station(self.station, name=f"{self.label}.station"))
+        set_(self, "station", as_int(self.station, name=f"{self.label}.station", minimum=0))
         label = self.label
-        set_(self, "clamped", as_flag(self.clamped, name=f"{label}.clamped"))
+        set_(self, "clamped", as_bool(self.clamped, name=f"{label}.clamped"))
         if self.clamped:
             given = [k for k in COEFFICIENTS
                      if np.any(as_array(getattr(self, k), name=f"{label}.{k}") != 0)]
@@ -166,7 +165,7 @@ class RigidDisk:
     def __post_init__(self) -> None:
         set_ = object.__setattr__
         label = f"rigid disk at station {self.station}"
-        set_(self, "station", as_station(self.station, name=f"{label}.station"))
+        set_(self, "station", as_int(self.station, name=f"{label}.station", minimum=0))
         for key in ("mass_kg", "polar_inertia_kg_m2", "diametral_inertia_kg_m2"):
             value = as_array(getattr(self, key), name=f"{label}.{key}", shape=(),
                              nonnegative=True)

@@ -70,9 +70,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import as_positive_float, readonly
+from .._validate import as_bool, as_positive_float, readonly
 from ..errors import ModelError
-from ._checks import as_flag
 
 __all__ = [
     "LOCAL_DOFS",
@@ -262,7 +261,7 @@ def element_matrices(length_m: float, outer_diameter_m: float, inner_diameter_m:
     poisson_ratio(youngs, shear_modulus)
     mass, stiffness, gyro, phi, kappa = _element_arrays(
         np.array([length]), np.array([outer]), np.array([inner]), youngs, shear_modulus,
-        density, shear=as_flag(shear, name="shear"),
-        rotary_inertia=as_flag(rotary_inertia, name="rotary_inertia"))
+        density, shear=as_bool(shear, name="shear"),
+        rotary_inertia=as_bool(rotary_inertia, name="rotary_inertia"))
     return ElementMatrices(readonly(mass[0]), readonly(stiffness[0]), readonly(gyro[0]),
                            float(phi[0]), float(kappa[0]))

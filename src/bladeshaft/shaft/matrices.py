@@ -26,8 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .._validate import as_increasing
 from ..errors import ModelError
-from ._checks import as_increasing, as_square
+from ._checks import as_square
 
 __all__ = ["NPZ_OPTIONAL", "NPZ_REQUIRED", "MatrixShaft", "load_shaft_npz"]
 

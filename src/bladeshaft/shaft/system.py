@@ -20,9 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import readonly
+from .._validate import as_int, readonly
 from ..errors import ModelError
-from ._checks import as_index
 from .beam import STATION_DOFS, BeamShaft
 from .bearings import Bearing, RigidDisk
 from .matrices import MatrixShaft
@@ -94,7 +93,8 @@ class ShaftSystem:
                 if not isinstance(item, kind):
                     raise ModelError(f"{key}[{i}] must be a {kind.__name__}; got "
                                      f"{type(item).__name__}")
-                as_index(item.station, name=f"{key}[{i}].station ({n} stations)", size=n)
+                as_int(item.station, name=f"{key}[{i}].station ({n} stations)", minimum=0,
+                       maximum=n - 1)
             set_(self, key, items)
         clamped = np.zeros(4 * n, dtype=bool)
         for b in self.bearings:
