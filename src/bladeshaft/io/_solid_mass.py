@@ -7,8 +7,8 @@ lists them):
     scikit-fem's 20-node serendipity brick :class:`skfem.ElementHexS2` on an isoparametric
     serendipity geometry (:class:`MeshHexS2`, so curved edges are mapped as MAPDL maps them).
     Integrated with the 14-point Irons rule, the rule that reproduces MAPDL's own
-    SOLID186 mass matrix: on the shipped cyclic test file the modes are orthonormal
-    against it to 1e-7, against 3 x 3 x 3 Gauss points only to 1e-2. Degenerated forms
+    SOLID186 mass matrix: on the shipped cyclic test file MAPDL's modes are orthonormal
+    against it to 3e-13, against 3 x 3 x 3 Gauss points only to 1.5e-2. Degenerated forms
     (prism, pyramid, tetrahedron: repeated node numbers) are integrated as the collapsed
     brick. MAPDL itself switches to dedicated wedge / pyramid / tetrahedron shape
     functions for those, so their mass differs slightly from MAPDL's; the
