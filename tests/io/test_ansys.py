@@ -135,7 +135,7 @@ def test_expansion_matches_an_independent_sector_by_sector_expansion(disk, impor
     Its full-rotor expansion rotates about global Z: given the sector's displacements in
     the file's cyclic system (axis Y -> local z), it expands them about the right axis.
     """
-    csys = reader._c_systems[reader._resultheader["csCord"]]["transformation matrix"]
+    csys = reader.parse_coordinate_system()[reader._resultheader["csCord"]]["transformation matrix"]
     nodes_local = reader.mesh.nodes @ csys.T  # the cyclic system's origin is global 0
     tree = cKDTree(disk.nodes)
     beta = 2 * np.pi / N_SECTORS

@@ -310,13 +310,15 @@ def _open_cyclic_modal(path: Path):
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise ModelError(f"{path}: not a readable ANSYS result (.rst) file ({first})") \
             from None
+    from ansys.mapdl.reader.cyclic_reader import CyclicResult
     from ansys.mapdl.reader.rst import Result
 
     if not isinstance(result, Result):
         raise ModelError(f"{path}: an ANSYS binary file but not a result (.rst) file "
                          f"({type(result).__name__})")
+    # the reader has no public header accessor; _resultheader is its parsed header record
     header = result._resultheader
-    if not result._is_cyclic:
+    if not isinstance(result, CyclicResult):
         raise ModelError(f"{path}: not a cyclic-symmetry result (no CYCLIC sectors in "
                          "the file); give the result of a cyclic modal analysis")
     if header.get("kan") != 2:
@@ -365,7 +367,7 @@ def _element_groups(result, source: str) -> dict:
 def _cyclic_csys(result) -> tuple[np.ndarray | None, np.ndarray]:
     """Rows = the cyclic system's axes in global components, and its origin."""
     number = int(result._resultheader.get("csCord", 0) or 0)
-    systems = result._c_systems or {}
+    systems = result.parse_coordinate_system() or {}
     if number == 0:
         return np.eye(3), np.zeros(3)  # CYCLIC in the global Cartesian system: axis Z
     csys = systems.get(number)
