@@ -674,6 +674,44 @@ def _hub_nodes(sector: CyclicSectorResult, modes, options: RstImportOptions):
     return hub, "detected: nodes at rest in every kept mode"
 
 
+def _annulus_modes(sector_fields, index: np.ndarray, n_points: int):
+    """(b, 2, P, 3) expanded members on the merged points, and the continuity residual.
+
+    The residual compares every sector's copy of a shared point with the value kept
+    (the last written), relative to the pair's largest displacement.
+    """
+    n_sectors = index.shape[0]
+    modes = np.zeros((len(sector_fields), 2, n_points, 3))
+    continuity = 0.0
+    for n, c in enumerate(sector_fields):
+        expanded = _expand(c, n_sectors)                      # (N, n, 3, 2)
+        full = np.zeros((n_points, 3, 2))
+        for j in range(n_sectors):
+            full[index[j]] = expanded[j]
+        mismatch = max(float(np.abs(full[index[j]] - expanded[j]).max())
+                       for j in range(n_sectors))
+        continuity = max(continuity, mismatch / float(np.abs(expanded).max()))
+        modes[n] = full.transpose(2, 0, 1)
+    return modes, continuity
+
+
+def _annulus_mass(sector: CyclicSectorResult, index: np.ndarray, n_points: int):
+    """Consistent scalar mass of the full annulus (file units): the sector's, N times.
+
+    The scalar mass does not change under the sector rotation, so one sector matrix,
+    scattered through each sector's point index, is the whole annulus.
+    """
+    with threadpool_limits(limits=1, user_api="blas"):
+        sector_mass = scalar_mass(sector.nodes, sector.elements).tocoo()
+    n_sectors = index.shape[0]
+    rows = np.concatenate([index[j][sector_mass.row] for j in range(n_sectors)])
+    cols = np.concatenate([index[j][sector_mass.col] for j in range(n_sectors)])
+    vals = np.tile(sector_mass.data, n_sectors)
+    mass = sp.csr_array(sp.coo_array((vals, (rows, cols)), shape=(n_points, n_points)))
+    mass.sum_duplicates()
+    return mass
+
+
 def disk_from_sector(sector: CyclicSectorResult,
                      options: RstImportOptions | None = None) -> RstImport:
     """Expand the sector's harmonic-index-1 pairs to the full annulus (disk.npz schema).
@@ -721,28 +759,8 @@ def disk_from_sector(sector: CyclicSectorResult,
         points[index[j]] = local @ rotation_z(j * beta).T
     points[:, 2] -= z0_file
 
-    b = len(pairs)
-    modes = np.zeros((b, 2, n_points, 3))
-    continuity = 0.0
-    for n, c in enumerate(sector_fields):
-        expanded = _expand(c, n_sectors)                      # (N, n, 3, 2)
-        full = np.zeros((n_points, 3, 2))
-        for j in range(n_sectors):
-            full[index[j]] = expanded[j]
-        # every sector's copy of a shared point against the value kept (the last written)
-        mismatch = max(float(np.abs(full[index[j]] - expanded[j]).max())
-                       for j in range(n_sectors))
-        continuity = max(continuity, mismatch / float(np.abs(expanded).max()))
-        modes[n] = full.transpose(2, 0, 1)
-
-    # the consistent mass of one sector, in file units, copied onto every sector
-    with threadpool_limits(limits=1, user_api="blas"):
-        sector_mass = scalar_mass(sector.nodes, sector.elements).tocoo()
-    rows = np.concatenate([index[j][sector_mass.row] for j in range(n_sectors)])
-    cols = np.concatenate([index[j][sector_mass.col] for j in range(n_sectors)])
-    vals = np.tile(sector_mass.data, n_sectors)
-    mass_file = sp.csr_array(sp.coo_array((vals, (rows, cols)), shape=(n_points,) * 2))
-    mass_file.sum_duplicates()
+    modes, continuity = _annulus_modes(sector_fields, index, n_points)
+    mass_file = _annulus_mass(sector, index, n_points)
 
     # MAPDL's expansion scale (1 / sqrt(N / 2) for 0 < k < N / 2): unit modal mass
     modes /= np.sqrt(n_sectors / 2.0)
