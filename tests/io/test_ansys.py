@@ -25,7 +25,7 @@ from bladeshaft.io.ansys_rst import (
     read_cyclic_rst,
 )
 from bladeshaft.io.disk_npz import disk_from_arrays
-from bladeshaft.model import rotation_z
+from bladeshaft.symmetry import rotation_z
 
 RST = Path(__file__).parents[1] / "data" / "ansys" / "file_cyclic.rst"
 N_SECTORS = 8
@@ -362,3 +362,27 @@ def test_missing_reader_is_a_clear_error(monkeypatch):
     monkeypatch.setitem(sys.modules, "ansys.mapdl.reader", None)
     with pytest.raises(ModelError, match=r"needs the optional package ansys-mapdl-reader"):
         load_disk_rst(RST)
+
+
+def test_model_file_reads_the_rst_with_its_import_table(tmp_path):
+    """``[disk] modes = "*.rst"`` picks the importer by extension, ``[disk.import]`` its
+    options; the same disk as the API call, and the main job runs on it."""
+    import shutil
+
+    from bladeshaft.cli import main
+    from bladeshaft.io import load_model
+
+    shutil.copy(RST, tmp_path / "file_cyclic.rst")
+    (tmp_path / "model.toml").write_text(
+        '[disk]\nmodes = "file_cyclic.rst"\n[disk.import]\nn_modes = 2\n'
+        '[shaft]\nkind = "cantilever"\nEI = 1e7\nlength = 0.01\n'
+        "[analysis]\nspeeds_rad_s = {start = 0.0, stop = 3e5, num = 4}\n")
+    disk = load_model(tmp_path / "model.toml").rotor.disk
+    np.testing.assert_array_equal(disk.frequency_hz,
+                                  load_disk_rst(RST, n_modes=2).frequency_hz)
+    assert main(["analyze", str(tmp_path / "model.toml"), "--out", str(tmp_path / "out"),
+                 "--quiet", "--no-plots"]) == 0
+    (tmp_path / "model.toml").write_text(
+        (tmp_path / "model.toml").read_text().replace("n_modes = 2", "n_mode = 2"))
+    with pytest.raises(ModelError, match=r"unknown disk.import option\(s\) \['n_mode'\]"):
+        load_model(tmp_path / "model.toml")

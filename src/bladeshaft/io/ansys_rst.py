@@ -87,8 +87,9 @@ import scipy.sparse as sp
 from scipy.spatial import cKDTree
 from threadpoolctl import threadpool_limits
 
+from ..disk import BladedDisk
 from ..errors import BladeshaftWarning, ModelError
-from ..model import BladedDisk, rotation_z
+from ..symmetry import rotation_z
 from ._solid_mass import scalar_mass
 from .disk_npz import disk_from_arrays
 

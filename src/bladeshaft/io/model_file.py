@@ -4,7 +4,9 @@
 
     [disk]
     modes = "disk.npz"          # relative to the TOML file (or generator = "fe", see
-                                # bladeshaft.io.generated_disk)
+                                # bladeshaft.io.generated_disk), or an ANSYS cyclic modal
+                                # result "disk.rst" with options in [disk.import]
+                                # (bladeshaft.io.ansys_rst.RstImportOptions)
     damping_ratio = 0.0         # optional: modal damping of the disk modes (rotating)
     n_modes = 4                 # optional: use only the first n pairs of the file
 
@@ -64,7 +66,7 @@ __all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpe
            "load_model"]
 
 _SECTIONS = {
-    "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance"},
+    "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance", "import"},
     "shaft": {"kind", "EI", "length", "stiffness", "damping", "mass_kg",
               "diametral_inertia_kg_m2", "polar_inertia_kg_m2"},
     "analysis": {"speeds_rad_s", "frame", "coriolis", "centrifugal_stiffening",
@@ -199,9 +201,25 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
         return generated_disk(table, base_dir, log=log, cache_dir=cache_dir, **options)
     _check_keys(table, "disk")
     if not isinstance(table.get("modes"), str):
-        raise ModelError("disk.modes must name the disk .npz file (relative to the TOML "
-                         "file), or disk.generator = 'fe' build one")
-    disk = load_disk_npz(base_dir / table["modes"], **options)
+        raise ModelError("disk.modes must name the disk modes file (.npz, or an ANSYS cyclic "
+                         "modal .rst; relative to the TOML file), or disk.generator = 'fe' "
+                         "build one")
+    path = base_dir / table["modes"]
+    if path.suffix.lower() == ".rst":  # the format by the file's extension
+        from .ansys_rst import load_disk_rst
+
+        imported = table.get("import", {})
+        if not isinstance(imported, dict):
+            raise ModelError("[disk.import] must be a table of ANSYS import options")
+        if "cyclic_tolerance" in options:
+            raise ModelError("for an ANSYS .rst disk give the tolerance as "
+                             "disk.import.cyclic_tolerance, not disk.cyclic_tolerance")
+        disk = load_disk_rst(path, **options, **imported)
+    else:
+        if "import" in table:
+            raise ModelError("[disk.import] applies to an ANSYS .rst file only; "
+                             f"disk.modes is {table['modes']!r}")
+        disk = load_disk_npz(path, **options)
     if "n_modes" in table:
         disk = disk.truncated(as_int(table["n_modes"], name="disk.n_modes", minimum=0,
                                      maximum=disk.n_modes))
