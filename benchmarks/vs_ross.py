@@ -20,6 +20,7 @@ import time
 import warnings
 
 import numpy as np
+from tests.reference.rigid_rotor import overhung_rotor_whirl
 from threadpoolctl import threadpool_limits
 
 from bladeshaft.model import BladedDisk, Rotor, Shaft
@@ -40,9 +41,7 @@ N_ELEMENTS = 4  # ROSS shaft elements; convergence is checked against 2x below
 
 def closed_form(omega: float) -> tuple[np.ndarray, np.ndarray]:
     """|w| [Hz] ascending and whirl (True = forward) of the 2-DOF tip model."""
-    k11, k14, k44 = 12 * EI / L**3, -6 * EI / L**2, 4 * EI / L
-    roots = np.roots([M * ID, -M * IP * omega, -(k11 * ID + M * k44), k11 * IP * omega,
-                      k11 * k44 - k14**2]).real
+    roots = overhung_rotor_whirl(EI, L, M, 0.0, ID, IP, omega)
     order = np.argsort(np.abs(roots))
     return np.abs(roots[order]) / (2 * np.pi), roots[order] > 0
 

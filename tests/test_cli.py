@@ -104,3 +104,22 @@ def test_rotating_frame_on_a_rigid_shaft(model_path, tmp_path):
     # flapwise beam modes: no Coriolis, so each pair is a repeated rotating frequency
     f = np.array(doc["frequency_hz"])
     np.testing.assert_allclose(f[:, 0::2], f[:, 1::2], rtol=1e-9)
+
+
+def test_every_expected_failure_is_one_line_not_a_traceback(model_path, tmp_path, capsys,
+                                                           monkeypatch):
+    """The CLI's error boundary: a numerical failure (SolverError) and bad input
+    (ModelError) both end in 'error: ...' and exit status 1."""
+    from bladeshaft import analysis
+    from bladeshaft.errors import SolverError
+
+    def failing(spec):
+        raise SolverError("eigen solve: the mass matrix is not positive definite")
+
+    monkeypatch.setattr(analysis, "campbell_step", failing)
+    assert main(["analyze", str(model_path), "--out", str(tmp_path / "o"), "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("error: eigen solve") and "Traceback" not in err
+    monkeypatch.undo()
+    assert main(["analyze", str(model_path), "--out", "", "--quiet"]) == 1
+    assert "output folder must be named" in capsys.readouterr().err

@@ -99,3 +99,56 @@ def test_interference_needs_the_fe_generator(tmp_path):
         "[interference]\nspeeds_rad_s = [0.0]\n")
     with pytest.raises(ModelError, match=r"\[interference\] needs the built-in FE disk"):
         load_model(tmp_path / "m.toml")
+
+
+def test_convergence_at_rest_keeps_its_strip_breakdowns(model_path, tmp_path):
+    """``speed_rad_s = 0.0`` is a speed, not an absent value: the strip study runs at rest,
+    and at rest the strips stiffen nothing, so every breakdown gives the nonrotating
+    frequencies of the FE model (an exact reference)."""
+    from bladeshaft.analysis import strip_step
+
+    model_path.write_text(MODEL.replace("[convergence]\nspeed_rad_s = 300.0",
+                                        "[convergence]\nspeed_rad_s = 0.0\nstrips = [[1, 2]]"))
+    spec = load_model(model_path, cache_dir=tmp_path / "cache")
+    assert spec.convergence.strips == ((1, 2),)
+    strips = strip_step(spec)
+    at_rest = np.repeat(spec.rotor.disk.frequency_hz, 2)  # each pair: two equal roots
+    np.testing.assert_allclose(strips.frequency_hz[0], at_rest, rtol=1e-9)
+
+
+@pytest.mark.parametrize("cache", [True, False])
+def test_build_message_is_silenced_by_quiet_and_honest_about_the_cache(model_path, tmp_path,
+                                                                      capsys, cache):
+    text = MODEL if cache else MODEL.replace("n_modes = 2\n", "n_modes = 2\ncache = false\n", 1)
+    model_path.write_text(text)
+    args = ["analyze", str(model_path), "--no-plots", "--cache-dir", str(tmp_path / "c")]
+    assert main(args + ["--out", str(tmp_path / "quiet"), "--quiet"]) == 0
+    assert capsys.readouterr().err == ""
+    if cache:  # the first run filled the cache: a second one builds nothing
+        assert main(args + ["--out", str(tmp_path / "again")]) == 0
+        assert "building" not in capsys.readouterr().err
+        return
+    assert main(args + ["--out", str(tmp_path / "loud")]) == 0
+    err = capsys.readouterr().err
+    assert "building the finite-element bladed disk ..." in err and "cached" not in err
+    assert not (tmp_path / "c").exists()  # cache = false writes no cache
+
+
+def test_stiffening_source_none_is_accepted_by_the_model_file(model_path, tmp_path):
+    """The model file accepts every source the assembly does (one list of choices): with
+    "none" the flapwise blade family keeps only spin softening, so it sits below the
+    prestressed one at speed."""
+    from bladeshaft.assembly import STIFFENING_SOURCES
+
+    assert "none" in STIFFENING_SOURCES
+    frequencies = {}
+    for source in ("geometric_stiffness", "none"):
+        model_path.write_text(MODEL.replace("[analysis]\n", f'[analysis]\nstiffening_source = '
+                                                             f'"{source}"\n'))
+        out = tmp_path / source
+        assert main(["analyze", str(model_path), "--out", str(out), "--quiet", "--no-plots",
+                     "--cache-dir", str(tmp_path / "c")]) == 0
+        frequencies[source] = np.array(json.loads((out / "results.json").read_text())
+                                       ["frequency_hz"])
+    assert np.all(frequencies["none"][-1] <= frequencies["geometric_stiffness"][-1] + 1e-9)
+    assert np.any(frequencies["none"][-1] < 0.999 * frequencies["geometric_stiffness"][-1])

@@ -23,6 +23,7 @@ from threadpoolctl import threadpool_limits
 from bladeshaft import truss as lumped
 from bladeshaft.errors import ModelError
 from tests.disks import tiny_truss
+from tests.reference.rigid_rotor import overhung_rotor_of_points
 
 try:
     from reference.full_order import (
@@ -388,24 +389,8 @@ def test_full_order_reference_against_finite_differences_of_exact_energy():
 
 
 def _rigid_rotor_closed_form(truss, ei, ell, omega):
-    """Signed fixed-frame whirl frequencies (rad/s) of the rigid overhung disk.
-
-    Complex coordinates z = u + i v, psi = phi_y - i phi_x ~ exp(i w t); the angular
-    momentum of the spinning disk gives the gyroscopic term Ip Omega w on psi:
-    det [[k11 - m w^2, k12 - a w^2], [k12 - a w^2, k22 - Id w^2 + Ip Omega w]] = 0.
-    """
-    m = truss.mass.sum()
-    x, y, z = truss.nodes.T
-    a = np.sum(truss.mass * z)
-    ip = np.sum(truss.mass * (x**2 + y**2))
-    i_d = np.sum(truss.mass * (y**2 + z**2))
-    k11, k12, k22 = 12 * ei / ell**3, -6 * ei / ell**2, 4 * ei / ell
-    p1 = np.poly1d([-m, 0, k11])
-    p2 = np.poly1d([-i_d, ip * omega, k22])
-    p3 = np.poly1d([-a, 0, k12])
-    roots = (p1 * p2 - p3 * p3).roots
-    assert np.all(np.abs(roots.imag) < 1e-9 * np.abs(roots).max())
-    return np.sort(roots.real)
+    """Signed fixed-frame whirl frequencies (rad/s) of the truss as a rigid overhung disk."""
+    return overhung_rotor_of_points(truss.nodes, truss.mass, ei, ell, omega)
 
 
 @pytest.mark.parametrize("omega", [0.0, 300.0])

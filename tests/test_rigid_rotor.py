@@ -1,12 +1,7 @@
 """Validation ladder 1: a rigid disk overhung on a cantilever shaft, in closed form.
 
-With ``r = u + i v`` and ``psi = phi_y - i phi_x`` the isotropic 4-DOF rotor
-(mass m, static moment G = sum m z, diametral and polar inertias Id, Ip about the shaft
-tip, stiffness of Eq. 8b) reduces to the 2 x 2 complex system
-
-    det [[k11 - m w^2,  k14 - G w^2], [k14 - G w^2,  k44 - Id w^2 + Ip Omega w]] = 0,
-
-a quartic in ``w``: positive roots whirl forward, negative roots backward (|w|).
+Reference: the quartic of :mod:`tests.reference.rigid_rotor` (positive roots whirl
+forward, negative roots backward).
 """
 
 import numpy as np
@@ -16,6 +11,7 @@ from bladeshaft.assembly import assemble
 from bladeshaft.model import BladedDisk, Rotor, Shaft
 from bladeshaft.solve import natural_modes
 from bladeshaft.sweep import campbell
+from tests.reference.rigid_rotor import overhung_rotor_whirl
 
 N = 8
 RADIUS, Z_OFFSET, POINT_MASS = 0.45, 0.12, 3.0
@@ -38,14 +34,7 @@ def closed_form(omega):
     g = N * (POINT_MASS * Z_OFFSET + 1.5 * -0.05)
     ip = N * (POINT_MASS * RADIUS**2 + 1.5 * 0.2**2)
     idia = N * (POINT_MASS * Z_OFFSET**2 + 1.5 * 0.05**2) + ip / 2
-    k11, k14, k44 = 12 * EI / LENGTH**3, -6 * EI / LENGTH**2, 4 * EI / LENGTH
-    # (k11 - m w^2)(k44 - Id w^2 + Ip W w) - (k14 - G w^2)^2, coefficients in w
-    a = np.polynomial.Polynomial([k11, 0, -m])
-    b = np.polynomial.Polynomial([k44, ip * omega, -idia])
-    c = np.polynomial.Polynomial([k14, 0, -g])
-    roots = (a * b - c * c).roots()
-    assert np.allclose(roots.imag, 0)
-    roots = roots.real
+    roots = overhung_rotor_whirl(EI, LENGTH, m, g, idia, ip, omega)
     return np.sort(roots[roots > 0]), np.sort(-roots[roots < 0])
 
 

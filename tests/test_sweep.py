@@ -102,17 +102,23 @@ def test_stiffness_sweep_tends_to_the_rigid_shaft_frequencies():
     np.testing.assert_allclose(last, rigid.frequency_hz, rtol=1e-6)
 
 
-def test_modal_convergence_rows_are_truncated_rigid_shaft_solves():
+def test_modal_convergence_converges_from_above_to_the_rotating_beam_table():
+    """Paper Fig. 4 on three radial beams with their root on the axis: each row is a Ritz
+    solution in more pairs, so every frequency falls (or stays) with n, and the all-pairs
+    row meets the published rotating-cantilever frequencies (Wright et al. 1982) at
+    lambda = 12 within the 60-element discretization (1e-3)."""
     from bladeshaft.sweep import modal_convergence
+    from tests.disks import beam_rotor_disk
+    from tests.reference.rotating_beam_table import WRIGHT_1982_HUB0
 
-    disk = load_disk_npz(FAN).truncated(3)
-    table = modal_convergence(disk, 400.0).frequency_hz
-    assert table.shape == (3, 6)
-    for n in (1, 2, 3):
-        sol = natural_modes(assemble(Rotor(disk.truncated(n), Shaft.rigid()), 400.0,
-                                     frame="rotating"))
-        np.testing.assert_allclose(table[n - 1, : 2 * n], np.sort(sol.frequency_hz))
-        assert np.all(np.isnan(table[n - 1, 2 * n:]))
+    disk = beam_rotor_disk(hub_radius=0.0)  # unit length, EI, rho A: lambda = Omega
+    conv = modal_convergence(disk, 12.0, stiffening_source="strips")
+    table = 2 * np.pi * conv.frequency_hz  # rad/s = nondimensional frequency
+    b = disk.n_modes
+    assert table.shape == (b, 2 * b) and np.all(np.isnan(table[0, 2:]))
+    for n in range(1, b):
+        assert np.all(table[n, : 2 * n] <= table[n - 1, : 2 * n] * (1 + 1e-12))
+    np.testing.assert_allclose(table[-1, [0, 2]], WRIGHT_1982_HUB0[12], rtol=1e-3)
 
 
 def test_truncated_disk_matrices_are_those_of_a_disk_built_with_fewer_modes():

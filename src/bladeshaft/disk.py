@@ -341,6 +341,11 @@ class BladedDisk:
         return float(self.inertia_gram[0, 0])
 
     @property
+    def static_moment_kg_m(self) -> float:
+        """``sum m z``: the first moment of the mass along the shaft axis from the hub."""
+        return float(self.inertia_gram[0, 3])
+
+    @property
     def polar_inertia_kg_m2(self) -> float:
         """``Ip = sum m (x^2 + y^2)`` about the shaft axis."""
         r2 = self.nodes[:, 0:1] ** 2 + self.nodes[:, 1:2] ** 2

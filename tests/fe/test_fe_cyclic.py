@@ -1,4 +1,8 @@
-"""Cyclic symmetry: the sector solve equals an independent full 360-degree solve.
+"""Cyclic symmetry: the sector solves equal an independent full 360-degree solve.
+
+Both public routes to the per-nodal-diameter frequencies are checked: the nonrotating
+:func:`~bladeshaft.fe.nodal_diameter_frequencies` and the interference data
+:func:`~bladeshaft.fe.nodal_diameter_campbell` at rest.
 
 Reference: the full annulus assembled here from rotated copies of the sector *mesh*
 (vertices merged), with skfem's own forms and a plain eigsh, no cyclic code. The
@@ -25,6 +29,8 @@ from bladeshaft.fe import (
     BladeGeometry,
     DiskGeometry,
     MeshResolution,
+    nodal_diameter_campbell,
+    nodal_diameter_frequencies,
     sector_mesh,
 )
 from bladeshaft.fe.cyclic import cyclic_sector, solve_harmonic
@@ -86,11 +92,14 @@ def test_sector_solve_equals_full_annulus(n_blades):
     params = _params(n_blades)
     n_full = 14
     f_full, mesh = _full_annulus_frequencies(params, n_full)
-    sector = cyclic_sector(sector_mesh(params))
     per_k = 8
+    by_nd = nodal_diameter_frequencies(params, per_k)
+    at_rest = nodal_diameter_campbell(params, [0.0], per_k)
+    assert list(by_nd) == list(range(n_blades // 2 + 1))
+    np.testing.assert_allclose(at_rest.frequency_hz[0], np.array(list(by_nd.values())),
+                               rtol=1e-9)
     union, highest = [], []
-    for k in range(n_blades // 2 + 1):
-        f = solve_harmonic(sector, k, per_k).frequency_hz
+    for k, f in by_nd.items():
         mult = 1 if (k == 0 or 2 * k == n_blades) else 2
         union.extend(np.repeat(f, mult))
         highest.append(f[-1])

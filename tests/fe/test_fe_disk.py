@@ -217,19 +217,3 @@ def test_invalid_parameters_name_the_field():
         from bladeshaft.fe import Material
 
         Material(poisson_ratio=0.5)
-
-
-def test_nodal_diameter_frequencies_interference_data(disk):
-    """Every ND 0 ... N // 2 is returned in order, ascending per ND; ND = 1 equals the
-    frequencies of the stored pairs (the same sector problem)."""
-    params = _params()
-    f = fe_nd(params, 3)
-    assert list(f) == [0, 1, 2]
-    np.testing.assert_allclose(f[1], disk["frequency_hz"], rtol=1e-9)
-    assert all(v.shape == (3,) and np.all(np.diff(v) > 0) for v in f.values())
-
-
-def fe_nd(params, n_modes):
-    from bladeshaft.fe import nodal_diameter_frequencies
-
-    return nodal_diameter_frequencies(params, n_modes)

@@ -1,18 +1,18 @@
 """Rotating-frame interference data (:func:`bladeshaft.fe.nodal_diameter_campbell`).
 
-References: at rest the nonrotating sector solve (:func:`nodal_diameter_frequencies`);
-at speed a direct prestressed sector eigensolve written out here
-(``solve_harmonic(sector, 1, n, stiffness=K + Omega^2 (kron(K_sigma, I_3) - S))``, the
-matrices taken from the prestress module, not from the code under test); and the sign
-of the centrifugal stiffening of the flap family (Southwell: ``f^2 = f_0^2 + s Omega^2``
-with ``s > 0`` for flapwise bending, e.g. Wright et al., J. Appl. Mech. 49, 1982).
+References: at rest, an independent full 360-degree solve (``test_fe_cyclic.py``); at
+speed, ND = 1 against the coupled core's own route to the same physics: the reduced model
+with *every* ND = 1 pair of the FE model on a rigid shaft, rotating frame, Coriolis off,
+geometric stiffness as a modal matrix and spin softening from the core's mass integrals.
+That basis spans the whole harmonic-1 space, so the two must agree to round-off; and the
+sign of the centrifugal stiffening of the flap family (Southwell: ``f^2 = f_0^2 + s
+Omega^2`` with ``s > 0`` for flapwise bending; Wright, Smith, Thresher & Wang 1982).
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
 
 from bladeshaft.errors import ModelError
 from bladeshaft.fe import (
@@ -21,11 +21,7 @@ from bladeshaft.fe import (
     DiskGeometry,
     MeshResolution,
     nodal_diameter_campbell,
-    nodal_diameter_frequencies,
-    sector_mesh,
 )
-from bladeshaft.fe.cyclic import cyclic_sector, solve_harmonic
-from bladeshaft.fe.prestress import sector_prestress, spin_softening_matrix
 
 SPEEDS = np.array([0.0, 1500.0, 3000.0])  # rad/s; first (flap) family 350 Hz at rest
 N_MODES = 3
@@ -64,21 +60,20 @@ def test_shapes_and_metadata(campbell):
     assert not f.flags.writeable
 
 
-def test_at_rest_equals_nodal_diameter_frequencies(campbell):
-    ref = nodal_diameter_frequencies(_params(), N_MODES)
-    for j, k in enumerate(campbell.nodal_diameters):
-        np.testing.assert_allclose(campbell.frequency_hz[0, j], ref[int(k)], rtol=1e-9)
+def test_nd1_at_speed_equals_the_core_with_every_pair():
+    from bladeshaft import Rotor, Shaft, assemble, natural_modes
+    from tests.fe.test_reduced_vs_direct import small_rotor_params
+    from tests.reference.fe_direct import every_nd1_pair_disk
 
-
-def test_nd1_matches_direct_prestressed_sector_solve(campbell):
-    sector = cyclic_sector(sector_mesh(_params()))
-    _, _, k_sigma = sector_prestress(sector)
-    g = sp.kron(k_sigma, sp.eye(3)) - spin_softening_matrix(
-        sector.basis, sector.material.density_kg_m3
-    )
-    for i, omega in enumerate(SPEEDS):
-        direct = solve_harmonic(sector, 1, N_MODES, stiffness=sector.stiffness + omega**2 * g)
-        np.testing.assert_allclose(campbell.frequency_hz[i, 1], direct.frequency_hz, rtol=1e-6)
+    params = small_rotor_params()
+    disk, *_ = every_nd1_pair_disk(params)
+    speeds = [300.0, 900.0]
+    diagram = nodal_diameter_campbell(params, speeds, N_MODES, nodal_diameters=[1])
+    for i, speed in enumerate(speeds):
+        core = natural_modes(assemble(Rotor(disk, Shaft.rigid()), speed, frame="rotating",
+                                      coriolis=False, stiffening_source="geometric_stiffness"))
+        reduced = np.sort(core.frequency_hz)[: 2 * N_MODES : 2]  # each pair twice
+        np.testing.assert_allclose(diagram.frequency_hz[i, 0], reduced, rtol=1e-8)
 
 
 def test_first_family_stiffens_with_speed(campbell):

@@ -12,20 +12,21 @@ the mass or truncating the basis must show (the table of errors against b is pri
 
 import numpy as np
 import pytest
-import scipy.linalg as sla
 
 from bladeshaft import BladedDisk, Rotor, Shaft, assemble, fe, natural_modes
 from bladeshaft.fe.cyclic import (
-    HarmonicModes,
     cyclic_sector,
-    cyclic_transform,
-    expand_nd1_pairs,
     full_annulus,
 )
 from bladeshaft.fe.geometry import sector_mesh
-from bladeshaft.fe.prestress import modal_geometric_stiffness, sector_prestress
+from bladeshaft.fe.prestress import sector_prestress
 from bladeshaft.model import cantilever_stiffness
-from tests.reference.fe_direct import annulus_vector_matrix, direct_rotating_eigen, nd1_content
+from tests.reference.fe_direct import (
+    annulus_vector_matrix,
+    direct_rotating_eigen,
+    every_nd1_pair_disk,
+    nd1_content,
+)
 
 SPEED = 300.0  # rad/s
 K_SHAFT = cantilever_stiffness(2.0e4, 0.5)
@@ -45,23 +46,7 @@ def small_rotor_params():
 
 @pytest.fixture(scope="module")
 def model():
-    params = small_rotor_params()
-    sector = cyclic_sector(sector_mesh(params))
-    annulus = full_annulus(sector)
-    _, _, k_sigma = sector_prestress(sector)
-    # every ND = 1 mode of the sector (dense: the model is small)
-    t, _ = cyclic_transform(sector, 1)
-    th = t.conj().T
-    kk = (th @ sector.stiffness @ t).toarray()
-    mk = (th @ sector.mass @ t).toarray()
-    lam, q = sla.eigh(0.5 * (kk + kk.conj().T), 0.5 * (mk + mk.conj().T))
-    shapes = np.array([(t @ q[:, i]).reshape(-1, 3) for i in range(q.shape[1])])
-    modes = HarmonicModes(nodal_diameter=1, frequency_hz=np.sqrt(lam) / (2 * np.pi),
-                          shapes=shapes)
-    pairs = expand_nd1_pairs(sector, annulus, modes)
-    disk = BladedDisk(params.n_blades, annulus.nodes, annulus.mass, modes.frequency_hz, pairs,
-                      geometric_stiffness=modal_geometric_stiffness(annulus, k_sigma, pairs),
-                      mass_matrix=annulus.scalar_mass)
+    disk, sector, annulus, k_sigma = every_nd1_pair_disk(small_rotor_params())
     k_full = annulus_vector_matrix(sector, annulus, sector.stiffness)
     lam_d, vec, free = direct_rotating_eigen(sector, annulus, k_full, K_SHAFT, SPEED, 14,
                                              k_sigma_sector=k_sigma)

@@ -25,8 +25,8 @@ from threadpoolctl import threadpool_limits
 from bladeshaft.fe.cyclic import CyclicSector, FullAnnulus, sector_shift
 from bladeshaft.symmetry import rotation_z
 
-__all__ = ["annulus_vector_matrix", "direct_rotating_eigen", "direct_rotating_matrices",
-           "harmonic1_rotating_eigen", "harmonic1_rotating_matrices",
+__all__ = ["every_nd1_pair_disk", "annulus_vector_matrix", "direct_rotating_eigen",
+           "direct_rotating_matrices", "harmonic1_rotating_eigen", "harmonic1_rotating_matrices",
            "nd1_content", "quadratic_shift_invert"]
 
 _S = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
@@ -248,3 +248,42 @@ def harmonic1_rotating_eigen(sector: CyclicSector, annulus: FullAnnulus, shaft_s
                                           k_sigma_sector=k_sigma_sector)
     lam, _ = quadratic_shift_invert(m, g, k, complex(sigma), n_eig)
     return np.r_[lam, lam.conj()]
+
+
+def every_nd1_pair_disk(params):
+    """The FE disk of ``params`` with every ND = 1 pair of its sector (a dense solve).
+
+    With all pairs the reduced model spans the whole harmonic-1 space of the FE model, so
+    it must agree with any full-order solve restricted to harmonic 1 to round-off.
+    Returns ``(disk, sector, annulus, k_sigma)``.
+    """
+    import scipy.linalg as sla
+
+    from bladeshaft import BladedDisk
+    from bladeshaft.fe.cyclic import (
+        HarmonicModes,
+        cyclic_sector,
+        cyclic_transform,
+        expand_nd1_pairs,
+        full_annulus,
+    )
+    from bladeshaft.fe.geometry import sector_mesh
+    from bladeshaft.fe.prestress import modal_geometric_stiffness, sector_prestress
+
+    sector = cyclic_sector(sector_mesh(params))
+    annulus = full_annulus(sector)
+    _, _, k_sigma = sector_prestress(sector)
+    t, _ = cyclic_transform(sector, 1)
+    th = t.conj().T
+    kk = (th @ sector.stiffness @ t).toarray()
+    mk = (th @ sector.mass @ t).toarray()
+    with threadpool_limits(1):
+        lam, q = sla.eigh(0.5 * (kk + kk.conj().T), 0.5 * (mk + mk.conj().T))
+    shapes = np.array([(t @ q[:, i]).reshape(-1, 3) for i in range(q.shape[1])])
+    modes = HarmonicModes(nodal_diameter=1, frequency_hz=np.sqrt(lam) / (2 * np.pi),
+                          shapes=shapes)
+    pairs = expand_nd1_pairs(sector, annulus, modes)
+    disk = BladedDisk(params.n_blades, annulus.nodes, annulus.mass, modes.frequency_hz, pairs,
+                      geometric_stiffness=modal_geometric_stiffness(annulus, k_sigma, pairs),
+                      mass_matrix=annulus.scalar_mass)
+    return disk, sector, annulus, k_sigma

@@ -80,6 +80,7 @@ def _model_summary(result: AnalysisResult) -> dict:
         "shaft_EI_N_m2": shaft.ei_n_m2,
         "shaft_length_m": shaft.length_m,
         "disk_mass_kg": disk.total_mass_kg,
+        "disk_static_moment_kg_m": disk.static_moment_kg_m,
         "polar_inertia_kg_m2": disk.polar_inertia_kg_m2,
         "diametral_inertia_kg_m2": disk.diametral_inertia_kg_m2,
         "coriolis": an.coriolis,
