@@ -1,4 +1,4 @@
-"""Print the measured agreement of every validation-ladder check (physics.md).
+"""Print the measured agreement of every validation-ladder check (docs/theory.md).
 
 Run from the repository root: ``python -m benchmarks.validation_report``. The tests
 assert these figures with tolerances; this prints the numbers themselves.

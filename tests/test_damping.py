@@ -28,7 +28,7 @@ def damped_rotor():
 
 
 @pytest.mark.parametrize("omega", [100.0, 300.0, 1200.0])
-def test_rotating_damping_transforms_as_physics_md_says(damped_rotor, omega):
+def test_rotating_damping_transforms_as_the_theory_note_says(damped_rotor, omega):
     ints = damped_rotor.disk.integrals
     m = ints.mass
     c = 2 * omega * ints.gyroscopic + ints.rotating_damping

@@ -296,7 +296,7 @@ def test_geometric_stiffness_of_a_determinate_rotating_chain():
         clamped=np.tile(clamped, n_sec),
     )
     kg = lumped.geometric_stiffness_matrix(truss).toarray()
-    kg300 = lumped.geometric_stiffness_matrix(truss, omega=300.0).toarray()
+    kg300 = lumped.geometric_stiffness_matrix(truss, speed_rad_s=300.0).toarray()
     assert np.allclose(kg300, kg, rtol=0, atol=1e-12 * np.abs(kg).max())
     radii = r0 + pitch * np.arange(1, n + 1)
     expected = np.zeros_like(kg)

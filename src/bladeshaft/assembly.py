@@ -69,6 +69,7 @@ class Matrices:
 
     @property
     def n_dof(self) -> int:
+        """Number of coordinates."""
         return self.mass.shape[0]
 
 
@@ -98,11 +99,11 @@ class MatrixPolynomial:
 
     def at(self, speed_rad_s: float) -> Matrices:
         """The matrices at one speed."""
-        omega = as_float(speed_rad_s, name="speed_rad_s")
+        speed = as_float(speed_rad_s, name="speed_rad_s")
         c0, c1 = self.damping
         k0, k1, k2 = self.stiffness
-        return Matrices(mass=self.mass, damping=c0 + omega * c1,
-                        stiffness=k0 + omega * k1 + omega**2 * k2, speed_rad_s=omega,
+        return Matrices(mass=self.mass, damping=c0 + speed * c1,
+                        stiffness=k0 + speed * k1 + speed**2 * k2, speed_rad_s=speed,
                         frame=self.frame, coordinates=self.coordinates)
 
     def batch(self, speeds_rad_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

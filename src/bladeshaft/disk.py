@@ -293,6 +293,7 @@ class BladedDisk:
 
     @property
     def n_points(self) -> int:
+        """Number P of mass points."""
         return int(self.nodes.shape[0])
 
     @cached_property
@@ -338,6 +339,7 @@ class BladedDisk:
 
     @property
     def total_mass_kg(self) -> float:
+        """Total mass of the disk [kg]."""
         return float(self.inertia_gram[0, 0])
 
     @property

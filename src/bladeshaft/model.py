@@ -111,6 +111,7 @@ class Shaft:
 
     @property
     def is_rigid(self) -> bool:
+        """True for a rigid shaft (hub clamped, no shaft coordinates)."""
         return self.kind == "rigid"
 
     @property
@@ -155,9 +156,11 @@ class Rotor:
 
     @property
     def coordinates(self) -> tuple[str, ...]:
+        """Coordinate names in matrix order."""
         return coordinate_names(self.disk.n_modes, rigid_shaft=self.shaft.is_rigid)
 
     def with_shaft(self, shaft: Shaft) -> Rotor:
+        """The same disk on another shaft."""
         return dataclasses.replace(self, shaft=shaft)
 
     def uncoupled(self) -> tuple[Rotor | None, Rotor | None]:

@@ -94,6 +94,7 @@ class Sweep:
 
     @property
     def n_modes(self) -> int:
+        """Number of tracked curves."""
         return self.frequency_hz.shape[1]
 
     def ascending(self) -> np.ndarray:
@@ -101,7 +102,7 @@ class Sweep:
         return np.argsort(self.frequency_hz, axis=1, kind="stable")
 
     def repeated_over(self, other: Sweep) -> Sweep:
-        """This one-point sweep repeated at every parameter value of ``other``.
+        """A one-point sweep repeated at every parameter value of ``other``.
 
         For a quantity that does not depend on the swept parameter (the flexible disk on a
         rigid shaft does not depend on the shaft stiffness), drawn over ``other``.
@@ -122,8 +123,10 @@ class Sweep:
                        vectors=rep(self.vectors))
 
     def plot(self, **kwargs) -> Axes:
-        """Draw the sweep: :func:`bladeshaft.plot.campbell_diagram` for a speed sweep,
-        :func:`bladeshaft.plot.stiffness_diagram` for a stiffness sweep (keywords pass on).
+        """Draw the sweep (keywords pass on to the plotting function).
+
+        :func:`bladeshaft.plot.campbell_diagram` for a speed sweep,
+        :func:`bladeshaft.plot.stiffness_diagram` for a stiffness sweep.
         """
         from . import plot  # matplotlib only when a figure is asked for
 

@@ -1,6 +1,6 @@
 """The core's modal input from :func:`bladeshaft.fe.build_disk` (``disk.npz`` schema).
 
-References are independent of the code under test: the orientation rule of physics.md
+References are independent of the code under test: the orientation rule of docs/theory.md
 checked with a point map found here from the node coordinates, analytic masses and
 moments of the geometry, exact identities (mass orthonormality, clamped hub).
 """
@@ -66,7 +66,7 @@ def test_contract_shapes(disk):
 
 
 def test_pair_orientation_rule(disk):
-    """physics.md: rotating the deformed assembly by +beta maps phic to
+    """docs/theory.md: rotating the deformed assembly by +beta maps phic to
     cos(beta) phic + sin(beta) phis (and phis to -sin(beta) phic + cos(beta) phis)."""
     beta = 2 * math.pi / disk["n_blades"]
     c, s = math.cos(beta), math.sin(beta)
@@ -122,7 +122,7 @@ def test_masses_and_moments_match_geometry(disk):
 
 
 def test_geometric_stiffness_structure(disk):
-    """Symmetric and commuting with J on the pairs (cyclic symmetry, physics.md):
+    """Symmetric and commuting with J on the pairs (cyclic symmetry, docs/theory.md):
     G[c_i, c_j] = G[s_i, s_j], G[c_i, s_j] = -G[s_i, c_j]; positive on the blade modes."""
     g = disk["geometric_stiffness"]
     np.testing.assert_allclose(g, g.T, atol=1e-12 * np.abs(g).max())
@@ -173,7 +173,7 @@ def test_strips_lie_on_the_blades(disk):
 
 
 def test_geometric_stiffness_matches_strip_method(disk):
-    """First (blade flap) pair: FE geometric stiffness vs the strip method of physics.md
+    """First (blade flap) pair: FE geometric stiffness vs the strip method of docs/theory.md
     (paper Eq. 8c), implemented here: on each radial strip the tension
     Omega^2 sum_outboard m r acts on the slope of the displacement normal to the strip.
     Tolerance 3 %: the strips neglect the disk's own prestress, the hoop and chordwise

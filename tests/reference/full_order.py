@@ -1,6 +1,6 @@
 """Full-order rotating-frame reference for a lumped truss disk on an isotropic shaft.
 
-Written independently of the compact formulas of ``design/physics.md``: every matrix is
+Written independently of the compact formulas of ``docs/theory.md``: every matrix is
 a second derivative of the Lagrangian, built point by point from the exact first and
 second derivatives of the kinematics at ``x = 0``. Obviously correct rather than fast
 (dense, plain loops); meant for the tiny test models.

@@ -461,7 +461,7 @@ def expand_nd1_pairs(
 
     ``phic = Re(u)``, ``phis = Im(u)`` of the expanded complex field ``u``, each scaled to
     unit full-annulus modal mass ``phi^T kron(M_s, I_3) phi = 1``. With ``u_right =
-    exp(i beta) R(beta) u_left`` the pair is oriented as physics.md requires: rotating the
+    exp(i beta) R(beta) u_left`` the pair is oriented as docs/theory.md requires: rotating the
     deformed assembly by ``+beta`` maps ``phic`` to ``cos(beta) phic + sin(beta) phis``
     (checked here; :class:`ModelError` if violated).
 

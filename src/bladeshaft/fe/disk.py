@@ -17,7 +17,7 @@ annulus; point order of :mod:`bladeshaft.fe.cyclic`):
 ``modes``
     ``(b, 2, P, 3)`` cos and sin member of each ND = 1 pair (m per unit modal
     coordinate), unit modal mass ``phi^T kron(M_s, I_3) phi = 1`` for both members,
-    oriented per physics.md; zero at the hub points.
+    oriented per docs/theory.md; zero at the hub points.
 ``geometric_stiffness``
     ``(2 b, 2 b)`` ``Phi^T K_sigma(Omega = 1 rad/s) Phi`` in the order ``c1, s1, c2, s2, ...``.
 ``mass_matrix_data``, ``mass_matrix_indices``, ``mass_matrix_indptr``
@@ -170,9 +170,11 @@ def coarse_blade_strips(
 
 
 def strip_breakdowns(params: BladedDiskParams, counts) -> list[dict]:
-    """:func:`coarse_blade_strips` of the FE model of ``params`` for each ``(n_radial,
-    n_tangential)`` in ``counts`` (same point numbering as :func:`build_disk`; the sector is
-    assembled once)."""
+    """Coarse strip breakdowns of the FE model of ``params``, one per entry of ``counts``.
+
+    :func:`coarse_blade_strips` for each ``(n_radial, n_tangential)`` in ``counts``, with the
+    point numbering of :func:`build_disk`; the sector is assembled once.
+    """
     if params.blade is None:
         raise ModelError("a strip breakdown needs blades")
     smesh = sector_mesh(params)

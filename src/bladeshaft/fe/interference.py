@@ -147,9 +147,9 @@ def nodal_diameter_campbell(
                 raise ModelError(
                     f"n_modes must be an integer 1 ... {kk.shape[0] - 2}; got {n_modes!r}"
                 )
-            for i, omega in enumerate(speeds):
+            for i, speed in enumerate(speeds):
                 lam = eigsh(
-                    (kk + omega**2 * gk).tocsc(),
+                    (kk + speed**2 * gk).tocsc(),
                     k=n_modes,
                     M=mk,
                     sigma=sigma,
@@ -160,7 +160,7 @@ def nodal_diameter_campbell(
                 if np.any(lam <= 0.0):
                     raise ModelError(
                         f"non-positive eigenvalue {lam.min()!r} (rad/s)^2 for nodal diameter "
-                        f"{k} at {omega!r} rad/s: spin softening exceeds the stiffness"
+                        f"{k} at {speed!r} rad/s: spin softening exceeds the stiffness"
                     )
                 freq[i, j] = np.sqrt(lam) / (2.0 * math.pi)
     return InterferenceDiagram(speeds_rad_s=speeds, nodal_diameters=nds, frequency_hz=freq,

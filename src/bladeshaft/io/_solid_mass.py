@@ -102,7 +102,7 @@ def _irons_14_point() -> tuple[np.ndarray, np.ndarray]:
 
 
 def _gauss_cube(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """n x n x n Gauss-Legendre points and weights on [0, 1]^3."""
+    """Gauss-Legendre points and weights on [0, 1]^3, ``n`` per direction."""
     x, w = np.polynomial.legendre.leggauss(n)
     x, w = (x + 1.0) / 2.0, w / 2.0
     grid = np.stack(np.meshgrid(x, x, x, indexing="ij")).reshape(3, -1)

@@ -112,10 +112,12 @@ class BeamShaft:
 
     @property
     def n_stations(self) -> int:
+        """Number of stations (element ends)."""
         return int(self.positions_m.size)
 
     @property
     def n_elements(self) -> int:
+        """Number of beam elements."""
         return int(self.positions_m.size - 1)
 
     @property

@@ -108,6 +108,7 @@ class Bearing:
 
     @property
     def is_tabulated(self) -> bool:
+        """True when the coefficients are tabulated against speed."""
         return self._table is not None
 
     def coefficients(self, speed_rad_s: float = 0.0) -> tuple[np.ndarray, np.ndarray]:

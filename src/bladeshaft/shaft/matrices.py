@@ -84,6 +84,7 @@ class MatrixShaft:
 
     @property
     def n_stations(self) -> int:
+        """Number of stations."""
         return int(self.positions_m.size)
 
 

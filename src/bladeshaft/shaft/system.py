@@ -127,6 +127,7 @@ class ShaftSystem:
 
     @property
     def coordinates(self) -> tuple[str, ...]:
+        """Names of the free coordinates, in matrix order."""
         names = station_coordinate_names(self.shaft.n_stations)
         return tuple(names[i] for i in self.free)
 

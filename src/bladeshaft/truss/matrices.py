@@ -10,6 +10,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from threadpoolctl import threadpool_limits
 
+from bladeshaft._validate import as_float
 from bladeshaft.errors import ModelError
 from bladeshaft.symmetry import rotation_z
 
@@ -73,21 +74,22 @@ def shift_operator(truss: TrussDisk) -> sp.csr_matrix:
     )
 
 
-def geometric_stiffness_matrix(truss: TrussDisk, omega: float = 1.0) -> sp.csr_matrix:
+def geometric_stiffness_matrix(truss: TrussDisk, speed_rad_s: float = 1.0) -> sp.csr_matrix:
     """Truss geometric stiffness of the static centrifugal prestress, per Omega^2.
 
     Solves the linear static problem ``K u = f`` on the non-clamped points with the
-    centrifugal load ``f_p = m_p omega^2 (x_p, y_p, 0)`` (N), takes the spring tensions
-    ``N = k e . (u_b - u_a)`` and assembles ``N / L (I - e e^T)`` on the 3x3 blocks
-    (pattern ``[[G, -G], [-G, G]]``). The prestress is linear in ``omega^2``, so the
-    returned matrix, divided by ``omega^2``, is independent of ``omega`` up to
-    round-off; units N/m per (rad/s)^2, shape (3P, 3P), DOFs as :func:`stiffness_matrix`.
+    centrifugal load ``f_p = m_p Omega^2 (x_p, y_p, 0)`` (N) at spin speed
+    ``Omega = speed_rad_s``, takes the spring tensions ``N = k e . (u_b - u_a)`` and
+    assembles ``N / L (I - e e^T)`` on the 3x3 blocks (pattern ``[[G, -G], [-G, G]]``). The
+    prestress is linear in ``Omega^2``, so the returned matrix, divided by ``Omega^2``, is
+    independent of the speed up to round-off; units N/m per (rad/s)^2, shape (3P, 3P),
+    DOFs as :func:`stiffness_matrix`.
     """
-    omega = float(omega)
-    if not np.isfinite(omega) or omega == 0.0:
-        raise ModelError(f"omega must be finite and nonzero; got {omega!r}")
+    speed = as_float(speed_rad_s, name="speed_rad_s")
+    if speed == 0.0:
+        raise ModelError("speed_rad_s must be nonzero (the prestress is scaled by 1/Omega^2)")
     free = truss.free_dofs
-    f = (truss.mass[:, None] * omega**2 * truss.nodes * np.array([1.0, 1.0, 0.0])).ravel()
+    f = (truss.mass[:, None] * speed**2 * truss.nodes * np.array([1.0, 1.0, 0.0])).ravel()
     kff = stiffness_matrix(truss)[free][:, free].tocsc()
     u = np.zeros(3 * truss.n_points)
     with threadpool_limits(1):
@@ -100,4 +102,4 @@ def geometric_stiffness_matrix(truss: TrussDisk, omega: float = 1.0) -> sp.csr_m
     du = u.reshape(-1, 3)[truss.springs[:, 1]] - u.reshape(-1, 3)[truss.springs[:, 0]]
     tension = truss.spring_stiffness * np.einsum("ij,ij->i", e, du)
     blocks = (tension / length)[:, None, None] * (np.eye(3)[None] - e[:, :, None] * e[:, None, :])
-    return _block_pattern(truss.springs, blocks, truss.n_points) / omega**2
+    return _block_pattern(truss.springs, blocks, truss.n_points) / speed**2

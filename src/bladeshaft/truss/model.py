@@ -92,6 +92,7 @@ class TrussDisk:
 
     @property
     def n_points(self) -> int:
+        """Number P of points."""
         return int(self.nodes.shape[0])
 
     @property

@@ -99,7 +99,7 @@ def hub_fixed_modes(
     ``(2/N) sum_j cos(j beta) T^j`` (T: :func:`shift_operator`), whose eigenvalues on
     the eigenspace must lie within ``content_atol`` of 0 or 1 (else ModelError). Each
     pair is oriented by construction: ``phis = (T phic - cos(beta) phic) / sin(beta)``,
-    so that ``T phic = cos(beta) phic + sin(beta) phis`` (``design/physics.md``).
+    so that ``T phic = cos(beta) phic + sin(beta) phis`` (``docs/theory.md``).
 
     Returns the ``disk.npz`` schema (SI): ``n_blades`` int, ``nodes`` (P, 3) m,
     ``mass`` (P,) kg, ``frequency_hz`` (b,) ascending (Rayleigh quotient, mean of the two
