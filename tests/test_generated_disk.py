@@ -51,14 +51,16 @@ def model_path(tmp_path):
 
 def test_generated_disk_runs_like_a_file_disk_and_is_cached(model_path, tmp_path, monkeypatch):
     out = tmp_path / "out"
+    monkeypatch.setenv("BLADESHAFT_CACHE_DIR", str(tmp_path / "cache"))
     assert main(["analyze", str(model_path), "--out", str(out), "--quiet"]) == 0
     doc = json.loads((out / "results.json").read_text())
     assert np.shape(doc["frequency_hz"]) == (3, 8)
     assert np.shape(doc["interference"]["frequency_hz"]) == (1, 2, 2)  # speed, ND 0..1, mode
     assert (out / "interference_300rad_s.png").exists()
     assert (out / "convergence_modes.png").exists()
-    cached = list((tmp_path / ".bladeshaft_cache").glob("fe-*.npz"))
+    cached = list((tmp_path / "cache").glob("fe-disk-*.npz"))
     assert len(cached) == 1
+    assert not (model_path.parent / ".bladeshaft_cache").exists()  # not beside the model
 
     from bladeshaft import fe
 

@@ -175,8 +175,9 @@ def test_decreasing_speeds(tmp_path, good):
 def test_npz_with_pickled_object_is_refused(tmp_path, good):
     path = tmp_path / "evil.npz"
     np.savez(path, **good, radial_strips=np.array([{"a": 1}], dtype=object))
-    with pytest.raises(ModelError, match=r"not a readable .npz file without pickled objects"):
+    with pytest.raises(ModelError, match=r"'radial_strips' holds Python objects") as info:
         load_disk_npz(path)
+    assert "allow_pickle" not in str(info.value)  # never advice that undoes the safeguard
 
 
 def test_npz_unknown_array(tmp_path, good):
@@ -216,7 +217,7 @@ def test_damping_ratio_of_the_wrong_length(good):
     ('frame = "inertial"', r"analysis.frame must be one of 'fixed', 'rotating'"),
     ('stiffening_source = "fe"', r"analysis.stiffening_source must be"),
     ("coriolis = 1", r"analysis.coriolis must be true or false"),
-    ("engine_orders = [0, 2]", r"analysis.engine_orders\[0\] must be an integer >= 1"),
+    ("engine_orders = [0, 2]", r"analysis.engine_orders\[0\] must be an integer in 1 \.\.\."),
     ('frame = "rotating"', r"analysis.frame = 'rotating' needs shaft.kind = 'rigid'"),
     ("operating_range_rad_s = [500.0, 300.0]", r"analysis.operating_range_rad_s must be"),
 ])

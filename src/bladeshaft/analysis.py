@@ -26,7 +26,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ModelError
 from .model import Rotor
 from .resonance import InterferenceMargin, Resonance, interference_margins, resonances
 from .sweep import ModalConvergence, Sweep, campbell, modal_convergence, stiffness_sweep
@@ -258,52 +257,54 @@ def run(spec, *, log: Log | None = None) -> AnalysisResult:
     )
 
 
-PROTECTED_OUTPUTS = ("results.json", "resonances.csv", "campbell.png")
-"""Files whose presence marks a folder as holding results (``--overwrite`` to replace)."""
-
-
 def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool = True,
-            log: Log | None = None, cache_dir: str | Path | None = None) -> AnalysisResult:
+            log: Log | None = None, cache_dir: str | Path | None = None,
+            command: str | None = None) -> AnalysisResult:
     """Run everything the model file asks for and write it to ``out_dir``.
 
     Writes ``results.json`` and ``resonances.csv``, and with ``plots`` ``campbell.png``,
     ``stiffness_<speed>rad_s_b<n>[_no_coriolis].png``, ``convergence_modes.png``,
-    ``convergence_strips.png`` and ``interference_<speed>rad_s.png``. Refuses to write into
-    a folder that already holds results (:data:`PROTECTED_OUTPUTS`) unless ``overwrite``.
+    ``convergence_strips.png`` and ``interference_<speed>rad_s.png``. The folder is written
+    whole or not at all (:class:`bladeshaft.io.output.OutputFolder`): checked before any
+    work, locked against a concurrent run, built beside the target and renamed into place
+    at the end; ``results.json`` records ``status = "complete"`` and the run's provenance.
 
     Parameters
     ----------
     model : str, Path or bladeshaft.io.ModelFile
         The model file, or one already loaded.
     out_dir : str or Path
-        Output folder (created).
+        Output folder.
     overwrite : bool
-        Replace results in ``out_dir``.
+        Replace an existing folder of bladeshaft outputs.
     plots : bool
         Write the figures.
     log : callable, optional
         Receives progress messages; ``None`` is silent.
     cache_dir : str or Path, optional
         FE disk cache folder (see :func:`bladeshaft.io.load_model`).
+    command : str, optional
+        The command line, recorded in the provenance.
+
+    Raises
+    ------
+    bladeshaft.io.output.OutputError
+        If ``out_dir`` cannot or must not be written (before any work is done).
     """
     from .io import ModelFile, load_model, write_analysis
+    from .io.output import OutputFolder
 
-    out = Path(out_dir)
-    if str(out_dir) == "":
-        raise ModelError("the output folder must be named (got an empty path)")
-    existing = [out / n for n in PROTECTED_OUTPUTS if (out / n).exists()]
-    if existing and not overwrite:
-        raise FileExistsError(f"{existing[0]} exists; choose another --out or pass --overwrite")
-    spec = model if isinstance(model, ModelFile) else load_model(model, log=log,
-                                                                   cache_dir=cache_dir)
-    result = run(spec, log=log)
-    out.mkdir(parents=True, exist_ok=True)
-    write_analysis(out, result)
-    if plots:
-        from .plot import save_main_job_figures
+    with OutputFolder(out_dir, overwrite=overwrite) as folder:
+        spec = model if isinstance(model, ModelFile) else load_model(model, log=log,
+                                                                       cache_dir=cache_dir)
+        result = run(spec, log=log)
+        write_analysis(folder.path, result, command=command)
+        if plots:
+            from .plot import save_main_job_figures
 
-        start = time.perf_counter()
-        save_main_job_figures(result, out)
-        if log is not None and time.perf_counter() - start > 1.0:
-            log(f"  figures: {time.perf_counter() - start:.1f} s")
+            start = time.perf_counter()
+            save_main_job_figures(result, folder.path)
+            if log is not None and time.perf_counter() - start > 1.0:
+                log(f"  figures: {time.perf_counter() - start:.1f} s")
+        folder.commit()
     return result

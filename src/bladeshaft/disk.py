@@ -22,6 +22,7 @@ from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 
 from ._validate import as_array, as_float, as_int, as_strips
 from .errors import ModelError
@@ -42,6 +43,27 @@ def coordinate_names(n_modes: int, *, rigid_shaft: bool = False) -> tuple[str, .
     """Names of the generalized coordinates of one disk in matrix order."""
     disk = tuple(f"q{cs}_{n + 1}" for n in range(n_modes) for cs in ("c", "s"))
     return disk if rigid_shaft else HUB_DOFS + disk
+
+
+def _check_positive_semidefinite(mass_matrix: sp.csr_array) -> None:
+    """Refuse an indefinite consistent mass matrix (Sylvester's law of inertia).
+
+    A sparse LU with a symmetric fill-reducing ordering and diagonal pivots only is an
+    ``L D L^T`` in disguise: the signs of ``U``'s diagonal are the inertia of the matrix
+    (0.6 s for the 42 000-point E3-like fan). Zero pivots are allowed: a reduced quadrature
+    (ANSYS's 14-point rule for the 20-node brick) leaves zero-energy point patterns, and the
+    basis is checked for positive kinetic energy separately.
+    """
+    try:
+        lu = spla.splu(mass_matrix.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                       options={"SymmetricMode": True})
+    except RuntimeError:  # an exactly zero pivot: semidefinite at best, the basis decides
+        return
+    pivots = lu.U.diagonal()
+    negative = pivots < -1e-10 * np.max(np.abs(pivots))
+    if not np.array_equal(lu.perm_r, lu.perm_c) or np.any(negative):
+        raise ModelError(f"disk.mass_matrix is indefinite ({int(np.sum(negative))} negative "
+                         "pivots): a mass matrix gives no motion a negative kinetic energy")
 
 
 def _shift_residual(phic, phis, shift_c, shift_s, beta: float, sign: float) -> float:
@@ -223,6 +245,7 @@ class BladedDisk:
             raise ModelError("disk.mass_matrix must be symmetric")
         if mm.sum() <= 0:
             raise ModelError("disk.mass_matrix must have a positive total mass")
+        _check_positive_semidefinite(mm)
         return mm
 
     def _canonical_pairs(self, modes: np.ndarray, perm: np.ndarray):

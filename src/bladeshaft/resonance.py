@@ -12,7 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._validate import as_int
 from .errors import ModelError
+from .limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS
 from .sweep import Sweep
 from .symmetry import engine_order_nodal_diameter
 
@@ -55,6 +57,11 @@ def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
     """
     if sweep.parameter_name != "speed_rad_s":
         raise ModelError("resonances need a speed sweep")
+    if len(engine_orders) > MAX_ENGINE_ORDERS:
+        raise ModelError(f"engine_orders lists {len(engine_orders)} orders; at most "
+                         f"{MAX_ENGINE_ORDERS}")
+    engine_orders = [as_int(k, name="engine order", minimum=1, maximum=MAX_ENGINE_ORDER)
+                     for k in engine_orders]
     speeds = sweep.speed_rad_s
     omega = 2 * np.pi * sweep.frequency_hz
     whirl = sweep.whirl

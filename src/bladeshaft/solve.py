@@ -277,6 +277,10 @@ def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
     as_choice(method, name="method", choices=METHODS)
     mass, damping, stiffness = (np.asarray(a, dtype=float) for a in (mass, damping, stiffness))
     count, n, _ = mass.shape
+    for name, a in (("mass", mass), ("damping", damping), ("stiffness", stiffness)):
+        if not np.all(np.isfinite(a)):
+            raise SolverError(f"eigen solve: the {name} matrix is not finite (overflow from "
+                              "extreme input values: check stiffnesses, masses and speeds)")
     diag = np.diagonal(mass, axis1=-2, axis2=-1)
     if np.any(diag <= 0):
         raise SolverError("eigen solve: a coordinate has no mass or inertia (zero on the "

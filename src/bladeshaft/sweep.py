@@ -22,6 +22,7 @@ from scipy.optimize import linear_sum_assignment
 from ._validate import as_increasing
 from .assembly import coefficients
 from .errors import ModelError
+from .limits import check_sweep, sweep_seconds
 from .model import BladedDisk, Rotor, Shaft
 from .solve import BatchSolution, forward_fraction, mass_norms2, solve_batch
 
@@ -242,17 +243,38 @@ def campbell(
     speeds_rad_s : sequence of float
         Strictly increasing spin speeds [rad/s].
     progress : callable, optional
-        ``progress(done, total)`` once the stack is solved.
+        ``progress(done, total)`` after each chunk of the batched solve (one chunk unless
+        the sweep takes more than about a second).
     **assembly_options
         ``frame``, ``coriolis``, ``centrifugal_stiffening``, ``stiffening_source`` of
         :func:`bladeshaft.assembly.assemble`.
     """
     speeds = as_increasing(speeds_rad_s, name="speeds_rad_s")
     poly = coefficients(rotor, **assembly_options)
-    sol = solve_batch(*poly.batch(speeds))
-    if progress is not None:
-        progress(speeds.size, speeds.size)
+    check_sweep(speeds.size, poly.mass.shape[0], name="speeds_rad_s")
+    sol = _solve_in_chunks(poly.batch(speeds), progress)
     return _sweep(sol, speeds, "speed_rad_s", speeds, poly.mass, poly.frame, poly.coordinates)
+
+
+def _solve_in_chunks(stack, progress) -> BatchSolution:
+    """:func:`solve_batch` in chunks of about a second, reporting ``progress`` after each.
+
+    One chunk for a normal sweep; a long one stays responsive to Ctrl-C and shows progress.
+    """
+    mass, damping, stiffness = stack
+    count, n = mass.shape[0], mass.shape[1]
+    size = max(1, int(count / max(sweep_seconds(count, n), 1e-9)))  # points per second
+    parts = []
+    for start in range(0, count, size):
+        stop = min(start + size, count)
+        parts.append(solve_batch(mass[start:stop], damping[start:stop], stiffness[start:stop]))
+        if progress is not None:
+            progress(stop, count)
+    if len(parts) == 1:
+        return parts[0]
+    return BatchSolution(*(np.concatenate([getattr(p, f) for p in parts])
+                           for f in ("eigenvalues", "vectors", "forward_fraction",
+                                     "growth_rate_tolerance_1_s")))
 
 
 def stiffness_sweep(
@@ -274,15 +296,14 @@ def stiffness_sweep(
     if np.any(factors <= 0):
         raise ModelError("stiffness scale values must be > 0")
     poly = coefficients(rotor, **assembly_options)
+    check_sweep(factors.size, poly.mass.shape[0], name="stiffness scale")
     m, c, k = (a[0] for a in poly.batch(np.array([speed_rad_s], dtype=float)))
     shaft_k = np.zeros_like(k)
     shaft_k[:4, :4] = rotor.shaft.stiffness
     stiffness = k + (factors[:, None, None] - 1.0) * shaft_k
     count = factors.size
-    sol = solve_batch(np.broadcast_to(m, stiffness.shape), np.broadcast_to(c, stiffness.shape),
-                      stiffness)
-    if progress is not None:
-        progress(count, count)
+    sol = _solve_in_chunks((np.broadcast_to(m, stiffness.shape),
+                            np.broadcast_to(c, stiffness.shape), stiffness), progress)
     return _sweep(sol, factors, "stiffness_scale", np.full(count, float(speed_rad_s)), m,
                   poly.frame, poly.coordinates)
 

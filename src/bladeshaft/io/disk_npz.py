@@ -22,19 +22,22 @@ radial_strip_mass, tangential_strip_mass : (S, L) float, optional
 mass_matrix_data, mass_matrix_indices, mass_matrix_indptr : optional
     CSR arrays of the (P, P) consistent scalar mass matrix [kg].
 
-Loading never unpickles (``allow_pickle=False``).
+Loading never unpickles, reads the array headers before inflating anything
+(:func:`bladeshaft.io.arrays.read_npz`) and checks the sparse structure fully before any
+arithmetic touches it.
 """
 
 from __future__ import annotations
 
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
 
+from .._validate import as_array, as_int
 from ..errors import ModelError
 from ..model import BladedDisk
+from .arrays import read_npz, write_npz_atomic
 
 REQUIRED = ("n_blades", "nodes", "mass", "frequency_hz", "modes")
 OPTIONAL = ("geometric_stiffness", "radial_strips", "tangential_strips", "radial_strip_mass",
@@ -48,15 +51,28 @@ def load_disk_npz(path: str | Path, **disk_options) -> BladedDisk:
     ``disk_options`` (``damping_ratio``, ``cyclic_tolerance``) pass to the constructor.
     """
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise ModelError(f"disk modes file not found: {path}")
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {key: data[key] for key in data.files}
-    except (OSError, ValueError, zipfile.BadZipFile) as exc:
-        raise ModelError(f"{path}: not a readable .npz file without pickled objects ({exc})") \
-            from None
-    return disk_from_arrays(arrays, source=str(path), **disk_options)
+    return disk_from_arrays(read_npz(path), source=str(path), **disk_options)
+
+
+def csr_mass_matrix(data, indices, indptr, n_points: int, *, source: str) -> sp.csr_array:
+    """A ``P x P`` CSR matrix from its three arrays, its structure checked entry by entry.
+
+    scipy trusts CSR arrays it is given: an index outside the matrix reads or writes out of
+    bounds in compiled code. Every index, pointer and length is checked here first.
+    """
+    name = f"{source}: mass_matrix"
+    indptr = as_array(indptr, name=f"{name}_indptr", shape=(n_points + 1,), dtype=np.int64)
+    indices = as_array(indices, name=f"{name}_indices", shape=(None,), dtype=np.int64)
+    data = as_array(data, name=f"{name}_data", shape=(indices.size,))
+    if indptr[0] != 0 or np.any(np.diff(indptr) < 0) or indptr[-1] != indices.size:
+        raise ModelError(f"{name}_indptr must start at 0, never decrease and end at the "
+                         f"number of stored entries ({indices.size})")
+    if indices.size and (indices.min() < 0 or indices.max() >= n_points):
+        raise ModelError(f"{name}_indices must be point indexes 0 ... {n_points - 1}")
+    return sp.csr_array((data.copy(), indices.copy(), indptr.copy()),
+                        shape=(n_points, n_points))
 
 
 def disk_from_arrays(arrays: dict, *, source: str = "disk", **disk_options) -> BladedDisk:
@@ -71,22 +87,20 @@ def disk_from_arrays(arrays: dict, *, source: str = "disk", **disk_options) -> B
         raise ModelError(f"{path}: unknown array(s) {unknown}; allowed: "
                          f"{list(REQUIRED + OPTIONAL + CSR)}")
     n_blades = np.asarray(arrays["n_blades"])
-    if n_blades.shape != () or not np.issubdtype(n_blades.dtype, np.integer):
-        raise ModelError(f"{path}: n_blades must be a scalar integer; got {n_blades!r}")
+    if n_blades.shape != ():
+        raise ModelError(f"{path}: n_blades must be a scalar integer; got shape "
+                         f"{n_blades.shape}")
+    n_blades = as_int(n_blades[()], name=f"{path}: n_blades")
     mass_matrix = None
     present = [k for k in CSR if k in arrays]
     if present and len(present) != len(CSR):
         raise ModelError(f"{path}: the consistent mass matrix needs all of {list(CSR)}")
     if present:
-        n_points = np.shape(arrays["nodes"])[0]
-        try:
-            mass_matrix = sp.csr_array(
-                (arrays[CSR[0]], arrays[CSR[1]], arrays[CSR[2]]), shape=(n_points, n_points)
-            )
-        except ValueError as exc:
-            raise ModelError(f"{path}: invalid CSR mass matrix ({exc})") from None
+        nodes = np.shape(arrays["nodes"])
+        n_points = nodes[0] if len(nodes) == 2 else 0
+        mass_matrix = csr_mass_matrix(*(arrays[k] for k in CSR), n_points, source=path)
     return BladedDisk(
-        n_blades=int(n_blades),
+        n_blades=n_blades,
         nodes=arrays["nodes"],
         mass=arrays["mass"],
         frequency_hz=arrays["frequency_hz"],
@@ -116,6 +130,4 @@ def save_disk_npz(path: str | Path, data: dict, *, overwrite: bool = False) -> P
     unknown = sorted(set(out) - set(REQUIRED + OPTIONAL + CSR))
     if unknown:
         raise ModelError(f"unknown disk array(s) {unknown}")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez(path, **out)
-    return path
+    return write_npz_atomic(path, out)

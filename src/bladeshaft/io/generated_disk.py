@@ -24,26 +24,28 @@
     [disk.material]             # bladeshaft.fe.Material (default Ti-6Al-4V)
     [disk.mesh]                 # bladeshaft.fe.MeshResolution (element counts)
 
-The modes are cached in ``.bladeshaft_cache/`` beside the model file (or the folder the
-caller names) under a hash of everything that defines them (parameters, mode count, cache
-format version), so a second run only re-solves the small coupled problem. A damaged
-cache file is rebuilt, with a :class:`~bladeshaft.errors.BladeshaftWarning`.
+The modes are cached (:class:`bladeshaft.io.cache.ArrayCache`: the user cache folder by
+default, verified on reading, written atomically) under a hash of everything that defines
+them (parameters, mode count, FE and package version), so a second run only re-solves the
+small coupled problem. Before a build the model's size is checked against
+:data:`~bladeshaft.limits.MAX_FE_SECTOR_DOFS`.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
-import json
-import warnings
 from collections.abc import Callable
 from pathlib import Path
 
-from .._validate import as_bool, as_int
-from ..errors import BladeshaftWarning, ModelError
-from .disk_npz import disk_from_arrays, load_disk_npz, save_disk_npz
+import numpy as np
 
-CACHE_VERSION = 1
+from .._validate import as_bool, as_int
+from ..errors import ModelError
+from ..limits import MAX_FE_SECTOR_DOFS, WARN_FE_SECTOR_DOFS
+from .cache import ArrayCache
+from .disk_npz import disk_from_arrays
+
+FE_VERSION = 1
 """Bump when the FE model changes what it computes for the same parameters."""
 
 _KEYS = {"generator", "n_blades", "n_modes", "cache", "geometry", "blade", "material", "mesh",
@@ -83,27 +85,36 @@ def fe_params(table: dict):
     )
 
 
-def cache_key(params, n_modes: int) -> str:
-    """A hash of everything that defines the FE modes."""
-    text = json.dumps({"params": dataclasses.asdict(params), "n_modes": n_modes,
-                       "version": CACHE_VERSION}, sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:20]
+def check_size(params, log: Callable[[str], None] | None = None) -> int:
+    """Refuse an FE model past :data:`~bladeshaft.limits.MAX_FE_SECTOR_DOFS` before building.
+
+    Counted on the sector mesh itself (cheap next to the assembly and the eigensolve);
+    returns the number of sector degrees of freedom and announces a large model.
+    """
+    from .. import fe
+
+    dofs = 3 * fe.sector_mesh(params).mesh.p.shape[1]
+    if dofs > MAX_FE_SECTOR_DOFS:
+        raise ModelError(f"[disk.mesh] gives an FE sector of {dofs} degrees of freedom; at "
+                         f"most {MAX_FE_SECTOR_DOFS} are allowed (coarser element counts, or "
+                         "bladeshaft.limits.MAX_FE_SECTOR_DOFS)")
+    if dofs > WARN_FE_SECTOR_DOFS and log is not None:
+        log(f"  a large FE model ({dofs} sector DOFs): the build takes minutes")
+    return dofs
 
 
-def generated_disk(table: dict, base_dir: Path, *, log: Callable[[str], None] | None = None,
+def generated_disk(table: dict, *, log: Callable[[str], None] | None = None,
                    cache_dir: Path | None = None, **disk_options):
-    """Build (or read from the cache) the FE disk of a ``[disk]`` table.
+    """Build (or read from the verified cache) the FE disk of a ``[disk]`` table.
 
     Parameters
     ----------
     table : dict
         The ``[disk]`` table.
-    base_dir : Path
-        Folder of the model file (default home of the cache).
     log : callable, optional
-        Receives a progress message before the FE build; ``None`` says nothing.
+        Receives progress messages about the FE build; ``None`` says nothing.
     cache_dir : Path, optional
-        Cache folder (default ``base_dir / ".bladeshaft_cache"``).
+        Cache folder (default :func:`bladeshaft.io.cache.default_cache_dir`).
     **disk_options
         ``damping_ratio``, ``cyclic_tolerance`` of :class:`~bladeshaft.model.BladedDisk`.
 
@@ -114,20 +125,18 @@ def generated_disk(table: dict, base_dir: Path, *, log: Callable[[str], None] | 
     from .. import fe
 
     params = fe_params(table)
-    n_modes = as_int(table.get("n_modes", 4), name="disk.n_modes", minimum=1)
+    n_modes = as_int(table.get("n_modes", 4), name="disk.n_modes", minimum=1, maximum=1000)
     use_cache = as_bool(table.get("cache", True), name="disk.cache")
-    folder = base_dir / ".bladeshaft_cache" if cache_dir is None else cache_dir
-    path = folder / f"fe-{cache_key(params, n_modes)}.npz"
-    if use_cache and path.is_file():
-        try:
-            return load_disk_npz(path, **disk_options), params
-        except ModelError as exc:
-            warnings.warn(f"rebuilding the damaged FE cache {path} ({exc})", BladeshaftWarning,
-                          stacklevel=2)
-    if log is not None:
-        log("building the finite-element bladed disk"
-            + (" (cached for later runs)" if use_cache else "") + " ...")
-    data = fe.build_disk(params, n_modes)
-    if use_cache:
-        save_disk_npz(path, data, overwrite=True)  # our own cache file, keyed by content
+    cache = ArrayCache(cache_dir)
+    definition = {"params": dataclasses.asdict(params), "n_modes": n_modes,
+                  "fe_version": FE_VERSION}
+    data = cache.load("fe-disk", definition) if use_cache else None
+    if data is None:
+        check_size(params, log)
+        if log is not None:
+            log("building the finite-element bladed disk"
+                + (" (cached for later runs)" if use_cache else "") + " ...")
+        data = fe.build_disk(params, n_modes)
+        if use_cache:
+            cache.store("fe-disk", definition, {k: np.asarray(v) for k, v in data.items()})
     return disk_from_arrays(data, source="generated FE disk", **disk_options), params

@@ -58,6 +58,7 @@ import numpy as np
 from .._validate import as_array, as_bool, as_choice, as_float, as_int
 from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..errors import ModelError
+from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
 from ..model import SHAFT_KINDS, BladedDisk, Rotor, Shaft
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
@@ -166,11 +167,13 @@ def _values(value, name: str, *, log: bool) -> np.ndarray:
                              f"{sorted(value)}")
         start = as_float(value["start"], name=f"{name}.start", positive=log)
         stop = as_float(value["stop"], name=f"{name}.stop", positive=log)
-        num = as_int(value["num"], name=f"{name}.num", minimum=1)
+        num = as_int(value["num"], name=f"{name}.num", minimum=1, maximum=MAX_SWEEP_POINTS)
         return np.geomspace(start, stop, num) if log else np.linspace(start, stop, num)
     if not isinstance(value, list) or not value:
         raise ModelError(f"{name} must be a non-empty list of numbers or a table "
                          "{start, stop, num}")
+    if len(value) > MAX_SWEEP_POINTS:
+        raise ModelError(f"{name} lists {len(value)} values; at most {MAX_SWEEP_POINTS}")
     return np.array([as_float(v, name=f"{name}[{i}]") for i, v in enumerate(value)])
 
 
@@ -198,7 +201,7 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
             raise ModelError(f"disk.generator must be 'fe'; got {table['generator']!r}")
         if "modes" in table:
             raise ModelError("give either disk.modes (a file) or disk.generator, not both")
-        return generated_disk(table, base_dir, log=log, cache_dir=cache_dir, **options)
+        return generated_disk(table, log=log, cache_dir=cache_dir, **options)
     _check_keys(table, "disk")
     if not isinstance(table.get("modes"), str):
         raise ModelError("disk.modes must name the disk modes file (.npz, or an ANSYS cyclic "
@@ -257,8 +260,12 @@ def _shaft(table) -> Shaft:
 
 def _engine_orders(value) -> tuple[int, ...]:
     if isinstance(value, list):
-        return _int_list(value, "analysis.engine_orders", minimum=1)
-    return tuple(range(1, as_int(value, name="analysis.engine_orders", minimum=0) + 1))
+        if len(value) > MAX_ENGINE_ORDERS:
+            raise ModelError(f"analysis.engine_orders lists {len(value)} orders; at most "
+                             f"{MAX_ENGINE_ORDERS}")
+        return _int_list(value, "analysis.engine_orders", minimum=1, maximum=MAX_ENGINE_ORDER)
+    return tuple(range(1, as_int(value, name="analysis.engine_orders", minimum=0,
+                                 maximum=MAX_ENGINE_ORDERS) + 1))
 
 
 def _operating_range(value) -> tuple[float, float] | None:
@@ -356,7 +363,8 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
     log : callable, optional
         Receives progress messages (the FE build); ``None`` says nothing.
     cache_dir : str or Path, optional
-        Folder of the FE disk cache (default: ``.bladeshaft_cache`` beside the model file).
+        Folder of the FE disk cache (default :func:`bladeshaft.io.cache.default_cache_dir`:
+        ``$BLADESHAFT_CACHE_DIR``, else the user cache folder).
 
     Raises
     ------
@@ -367,9 +375,18 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
     if not path.is_file():
         raise ModelError(f"model file not found: {path}")
     try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ModelError(f"{path}: not UTF-8 text (byte {exc.start}); a model file is TOML "
+                         "in UTF-8") from None
+    except OSError as exc:
+        raise ModelError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    try:
+        doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ModelError(f"{path}: invalid TOML ({exc})") from None
+    except RecursionError:
+        raise ModelError(f"{path}: nested too deeply to be a model file") from None
     unknown = sorted(set(doc) - set(_SECTIONS))
     if unknown:
         raise ModelError(f"{path}: unknown section(s) {unknown}; allowed: {sorted(_SECTIONS)}")

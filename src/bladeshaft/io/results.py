@@ -15,14 +15,19 @@ order), ``unstable`` [K][n] (growth beyond the solve's error bound, see :mod:`bl
 curve across speeds form one continuous mode), ``resonances`` (engine-order crossings),
 ``uncoupled`` and ``stiffness_sweeps`` (the same layout, over speed or stiffness scale),
 ``convergence``, ``interference`` (with the engine-order ``margins``),
-``operating_range_rad_s`` (and ``in_operating_range`` on each resonance), ``model``
+``operating_range_rad_s`` (and ``in_operating_range`` on each resonance), ``status``
+(``"complete"``), ``provenance`` (package and version, model file and its SHA-256, date,
+command, Python), ``model``
 (counts, units, coordinate order), ``coordinates`` and ``units``.
 """
 
 from __future__ import annotations
 
+import datetime
+import hashlib
 import json
 import math
+import platform
 from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -89,8 +94,32 @@ def _model_summary(result: AnalysisResult) -> dict:
     }
 
 
-def results_document(result: AnalysisResult) -> dict:
-    """The ``results.json`` document of an analysis (contract keys, then extensions)."""
+def provenance(result: AnalysisResult, command: str | None = None) -> dict:
+    """Where a result came from: package, model file and its SHA-256, date, command."""
+    from .. import __version__
+
+    path = Path(result.spec.path)
+    try:
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    except OSError:
+        digest = None
+    return {
+        "package": "bladeshaft",
+        "version": __version__,
+        "model_file": str(path),
+        "model_sha256": digest,
+        "created_utc": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        "command": command,
+        "python": platform.python_version(),
+    }
+
+
+def results_document(result: AnalysisResult, *, command: str | None = None) -> dict:
+    """The ``results.json`` document of an analysis (contract keys, then extensions).
+
+    ``status`` is ``"complete"``: the document is written last into a folder that only
+    becomes visible once every output is in it (:mod:`bladeshaft.io.output`).
+    """
     out = sweep_dict(result.campbell)
     out["coordinates"] = list(result.campbell.coordinates)
     out["resonances"] = [asdict(r) for r in result.resonances]
@@ -129,6 +158,8 @@ def results_document(result: AnalysisResult) -> dict:
         out["operating_range_rad_s"] = [low, high]
         for entry in out["resonances"]:
             entry["in_operating_range"] = bool(low <= entry["speed_rad_s"] <= high)
+    out["status"] = "complete"
+    out["provenance"] = provenance(result, command)
     out["units"] = {"speed_rad_s": "rad/s", "frequency_hz": "Hz", "growth_rate_1_s": "1/s",
                     "growth_rate_tolerance_1_s": "1/s",
                     "stiffness_scale": "factor on the shaft stiffness (on EI for a cantilever)"}
@@ -156,8 +187,9 @@ def write_resonance_table(path: str | Path, result: AnalysisResult) -> Path:
     return path
 
 
-def write_analysis(out_dir: str | Path, result: AnalysisResult) -> None:
+def write_analysis(out_dir: str | Path, result: AnalysisResult, *,
+                   command: str | None = None) -> None:
     """``results.json`` and ``resonances.csv`` of an analysis into ``out_dir``."""
     out = Path(out_dir)
     write_resonance_table(out / "resonances.csv", result)
-    write_results(out / "results.json", results_document(result))
+    write_results(out / "results.json", results_document(result, command=command))
