@@ -48,6 +48,11 @@ def as_array(
     except (TypeError, ValueError, OverflowError, RecursionError) as exc:
         raise ModelError(f"{name} must be an array of {want.name}; {exc}") from None
     kind = raw.dtype.kind
+    if isinstance(value, list | tuple) and kind in "iuf" and want.kind != "b":
+        # numpy turns [True, 0.5] into [1.0, 0.5]: a boolean among numbers is refused too
+        if any(_is_bool(v) for v in np.array(value, dtype=object).ravel()):
+            raise ModelError(f"{name} must be an array of {want.name}; got a boolean among "
+                             "its numbers")
     if kind in "bUSVOMm" and kind != want.kind:
         raise ModelError(f"{name} must be an array of {want.name}; got {raw.dtype} values")
     if kind == "c" and want.kind != "c":

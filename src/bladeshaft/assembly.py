@@ -100,11 +100,9 @@ class MatrixPolynomial:
     def at(self, speed_rad_s: float) -> Matrices:
         """The matrices at one speed."""
         speed = as_float(speed_rad_s, name="speed_rad_s")
-        c0, c1 = self.damping
-        k0, k1, k2 = self.stiffness
-        return Matrices(mass=self.mass, damping=c0 + speed * c1,
-                        stiffness=k0 + speed * k1 + speed**2 * k2, speed_rad_s=speed,
-                        frame=self.frame, coordinates=self.coordinates)
+        _, damping, stiffness = (a[0] for a in self.batch(np.array([speed])))
+        return Matrices(mass=self.mass, damping=damping, stiffness=stiffness,
+                        speed_rad_s=speed, frame=self.frame, coordinates=self.coordinates)
 
     def batch(self, speeds_rad_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``M, C, K`` stacked over ``speeds_rad_s``: three (K, n, n) arrays."""
@@ -112,7 +110,13 @@ class MatrixPolynomial:
         c0, c1 = self.damping
         k0, k1, k2 = self.stiffness
         m = np.broadcast_to(self.mass, (w.shape[0],) + self.mass.shape)
-        return m, c0 + w * c1, k0 + w * k1 + w**2 * k2
+        with np.errstate(over="ignore", invalid="ignore"):
+            c, k = c0 + w * c1, k0 + w * k1 + w**2 * k2
+        bad = ~(np.all(np.isfinite(c), axis=(1, 2)) & np.all(np.isfinite(k), axis=(1, 2)))
+        if np.any(bad):
+            raise ModelError(f"speed {w[np.argmax(bad), 0, 0]:g} rad/s makes the matrices "
+                             "overflow floating-point range: an impossible spin speed")
+        return m, c, k
 
 
 def _stiffening(ints: DiskIntegrals, source: str) -> np.ndarray | None:

@@ -39,7 +39,12 @@ def cantilever_stiffness(ei_n_m2: float, length_m: float) -> np.ndarray:
         [-6.0 * ell,   0.0,          0.0,          4.0 * ell**2],
     ])
     # fmt: on
-    return ei / ell**3 * k
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        k = ei / ell**3 * k
+    if not np.all(np.isfinite(k)) or not np.any(k):
+        raise ModelError(f"shaft.EI = {ei:g} N m^2 and shaft.length = {ell:g} m give a tip "
+                         "stiffness beyond floating-point range (EI / length^3)")
+    return k
 
 
 @dataclass(frozen=True, eq=False)

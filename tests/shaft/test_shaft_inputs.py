@@ -138,7 +138,7 @@ def test_shaft_npz_refuses_unknown_and_missing_keys(tmp_path):
 def test_shaft_npz_never_unpickles(tmp_path):
     path = tmp_path / "shaft.npz"
     np.savez(path, **matrices(), damping=np.array([{"evil": 1}], dtype=object))
-    with pytest.raises(ModelError, match=r"not a readable \.npz file without pickled objects"):
+    with pytest.raises(ModelError, match=r"'damping' holds Python objects"):
         load_shaft_npz(path)
 
 

@@ -24,8 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .._npz import read_npz, write_npz_atomic
 from ..errors import BladeshaftWarning, ModelError
-from .arrays import read_npz, write_npz_atomic
 
 __all__ = ["CACHE_ENV", "CACHE_FORMAT", "ArrayCache", "default_cache_dir", "checksum"]
 

@@ -23,7 +23,7 @@ mass_matrix_data, mass_matrix_indices, mass_matrix_indptr : optional
     CSR arrays of the (P, P) consistent scalar mass matrix [kg].
 
 Loading never unpickles, reads the array headers before inflating anything
-(:func:`bladeshaft.io.arrays.read_npz`) and checks the sparse structure fully before any
+(:func:`bladeshaft._npz.read_npz`) and checks the sparse structure fully before any
 arithmetic touches it.
 """
 
@@ -34,10 +34,10 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 
+from .._npz import read_npz, write_npz_atomic
 from .._validate import as_array, as_int
 from ..errors import ModelError
 from ..model import BladedDisk
-from .arrays import read_npz, write_npz_atomic
 
 REQUIRED = ("n_blades", "nodes", "mass", "frequency_hz", "modes")
 OPTIONAL = ("geometric_stiffness", "radial_strips", "tangential_strips", "radial_strip_mass",

@@ -99,7 +99,8 @@ def check_size(params, log: Callable[[str], None] | None = None) -> int:
                          f"most {MAX_FE_SECTOR_DOFS} are allowed (coarser element counts, or "
                          "bladeshaft.limits.MAX_FE_SECTOR_DOFS)")
     if dofs > WARN_FE_SECTOR_DOFS and log is not None:
-        log(f"  a large FE model ({dofs} sector DOFs): the build takes minutes")
+        log(f"  a large FE model ({dofs} sector DOFs): its build takes minutes and GBs of "
+            "memory (45 000 DOFs: 100 s, 3 GB)")
     return dofs
 
 

@@ -15,17 +15,18 @@ gyroscopic : (4n, 4n) float, optional
 damping : (4n, 4n) float, optional
     Stationary viscous damping [N s/m, ...]. Default zero.
 
-Loading never unpickles (``allow_pickle=False``); any other key is refused.
+Loading never unpickles and reads the array headers first (:func:`bladeshaft._npz.read_npz`);
+any other key is refused.
 """
 
 from __future__ import annotations
 
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from .._npz import read_npz
 from .._validate import as_increasing
 from ..errors import ModelError
 from ._checks import as_square
@@ -98,14 +99,9 @@ def load_shaft_npz(path: str | Path) -> MatrixShaft:
         has an unknown key, or any array fails the checks of :class:`MatrixShaft`.
     """
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise ModelError(f"shaft matrices file not found: {path}")
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {key: data[key] for key in data.files}
-    except (OSError, ValueError, zipfile.BadZipFile) as exc:
-        raise ModelError(f"{path}: not a readable .npz file without pickled objects "
-                         f"({exc})") from None
+    arrays = read_npz(path)  # headers first, no pickles, every breakage a named error
     missing = [k for k in NPZ_REQUIRED if k not in arrays]
     if missing:
         raise ModelError(f"{path}: missing required array(s) {missing}; a shaft file holds "

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ModelError
-from ..limits import MAX_ARRAY_FILE_BYTES
+from .errors import ModelError
+from .limits import MAX_ARRAY_FILE_BYTES
 
 __all__ = ["read_npz", "npz_headers", "write_npz_atomic"]
 
