@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_array, as_bool, as_increasing, as_int, readonly
+from .._validate import as_array, as_bool, as_float, as_increasing, as_int, readonly
 from ..errors import ModelError
 
 __all__ = ["COEFFICIENTS", "Bearing", "RigidDisk"]
@@ -123,12 +123,7 @@ class Bearing:
         if self.clamped:
             raise ModelError(f"{self.label} is clamped: its station's coordinates are "
                              "removed, it has no coefficients")
-        try:
-            speed = float(speed_rad_s)
-        except (TypeError, ValueError):
-            raise ModelError(f"speed_rad_s must be a number; got {speed_rad_s!r}") from None
-        if not np.isfinite(speed):
-            raise ModelError(f"speed_rad_s must be finite; got {speed_rad_s!r}")
+        speed = as_float(speed_rad_s, name="speed_rad_s")
         if self._table is None:
             values = np.array([getattr(self, key) for key in COEFFICIENTS], dtype=float)
         else:

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_int, readonly
+from .._validate import as_float, as_int, readonly
 from ..errors import ModelError
 from .beam import STATION_DOFS, BeamShaft
 from .bearings import Bearing, RigidDisk
@@ -157,12 +157,7 @@ class ShaftSystem:
 
     def at(self, speed_rad_s: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(M, C, K)`` at ``speed_rad_s`` [rad/s], restricted to ``free`` (module docstring)."""
-        try:
-            speed = float(speed_rad_s)
-        except (TypeError, ValueError):
-            raise ModelError(f"speed_rad_s must be a number; got {speed_rad_s!r}") from None
-        if not np.isfinite(speed):
-            raise ModelError(f"speed_rad_s must be finite; got {speed_rad_s!r}")
+        speed = as_float(speed_rad_s, name="speed_rad_s")
         kb, cb = self.bearing_matrices(speed)
         return (self.mass, self.damping + speed * self.gyroscopic + cb, self.stiffness + kb)
 
