@@ -1,0 +1,677 @@
+"""Mode tracking by continuation, independent of the sweep's resolution.
+
+A tracked curve is an eigenvalue branch followed by continuation in the swept parameter
+``p`` (spin speed, stiffness factor, ...), not the chain of best eigenvector matches
+between whatever sweep points happen to be given. The tracker refines adaptively between
+the given points wherever the assignment of one point's modes to the next one's is not
+clear-cut, and assigns across the finest level, so the curves of a sweep equal those of
+any finer sweep at the shared points. It only sees eigenvalues, eigenvectors and a mass
+matrix through a ``solve`` callback (:class:`Batch`); how the eigenproblems are assembled
+and solved is not its business.
+
+Algorithm
+---------
+1. ``solve`` is called once on the requested points (one batch). At a point with a
+   repeated eigenvalue (relative distance :data:`REPEATED_TOLERANCE` on the largest
+   ``|lambda|``, e.g. every ND = 1 pair at rest on an isotropic support) the solver's
+   basis of the repeated space is arbitrary: it is replaced by the mass-orthogonal
+   projections of the neighbouring point's vectors on that space (the left neighbour,
+   or the right one for the first point), as the old tracker did. On an isotropic
+   support the rest point thus splits into the pure forward and backward whirls of the
+   first nonzero speed, whatever that speed.
+2. Each interval ``[a, b]`` of step ``h`` gets the mass-weighted MAC matrix ``P[i, j]``
+   between mode ``i`` at ``a`` and mode ``j`` at ``b`` and the assignment ``sigma`` that
+   maximizes ``sum_i P[i, sigma(i)]`` (the rows' maxima when they form a permutation,
+   else ``scipy.optimize.linear_sum_assignment``). The interval is **clear-cut** when
+   both of these hold:
+
+   - correlation: every mode correlates with its partner, ``P[i, sigma(i)] >=
+     mac_min``, and swapping the partners of any two modes ``i, k`` loses at least
+     ``mac_margin``: ``P[i, sigma(i)] + P[k, sigma(k)] - P[i, sigma(k)] - P[k, sigma(i)]
+     >= mac_margin`` (the second-best choice is well separated from the best, for every
+     mode). Distinct modes of a gyroscopic system need not have mass-orthogonal
+     displacement shapes: the MAC ``S[i, k]`` between two modes at the *same* point can
+     be large, and then even a zero step leaves only the margin ``2 - 2 S[i, k]``. A
+     pair failing the absolute test therefore passes when the step keeps ``mac_margin``
+     of that zero-step margin (the worse of the two ends); and a pair whose shapes are
+     nearly the same (zero-step margin below :data:`INDISTINCT`, e.g. the two members
+     of a flutter pair, ``-s + i w`` and ``s + i w`` with one shape) is decided on its
+     eigenvalues instead: the nearer pairing is taken, and it is clear-cut when neither
+     eigenvalue moves over the step by more than ``closeness`` times their distance.
+   - continuation: no two assigned curves meet inside the interval. The eigenvalue
+     change over the step is taken as the secant, ``lambda(a) + t (lambda(b) -
+     lambda(a))``; if the secants of curves ``i`` and ``k`` come closer at an interior
+     ``t`` than ``closeness`` times the nearer of their two end distances (for real
+     frequencies: if their order swaps), the step does not resolve those two branches:
+     the correlation alone would follow the mode *shape* straight across a veering the
+     step straddles (the old tracker's failure). Such a meeting is accepted without
+     refinement only when the two curves are decoupled: a veering of width ``w`` in
+     ``p`` straddled by a step ``h`` leaves a MAC of about ``(2 w / h)^2`` between the
+     swapped partners (two-mode model), so ``h sqrt(cross-MAC)`` (about twice ``w``)
+     bounds the width of any veering hidden there; below ``min_step`` the meeting is a
+     crossing. Exactly decoupled modes, such as a forward and a backward mode of an
+     isotropic rotor, have cross-MACs at round-off level: their crossings cost no
+     refinement and stay crossings.
+
+3. Every interval that is not clear-cut is bisected; all the midpoints of one level are
+   solved together in one ``solve`` batch, and their intervals are tested in turn. The
+   bisection of an interval stops when its half step would be below ``min_step``, at
+   ``max_refinements`` levels, or when its requested interval already holds
+   ``max_inserted`` refinement points (a safety bound on cost). An interval that stops
+   unclear is followed as a crossing when it is at ``min_step``, its correlation is
+   clear-cut and only its branches meet (a crossing narrower than ``min_step``);
+   otherwise it is **unresolved**: it keeps the best assignment and the tracker warns
+   with :class:`bladeshaft.errors.BladeshaftWarning` naming the parameter intervals
+   (never silently). Typical causes: eigenvalues coalescing (the boundary of a flutter
+   or divergence region, where the eigenvectors become parallel and the branches meet
+   in a square-root branch point), a mode passing through zero frequency (the
+   ``Im >= 0`` convention reflects it onto its conjugate), or a degeneracy that
+   persists over a range.
+4. The permutations are composed across the finest level; only the requested points are
+   returned (the refinement points are internal: :attr:`Tracked.inserted` lists them).
+
+Guarantees: within each finest interval the assignment is unambiguous by the
+eigenvectors (or, for indistinguishable shapes, by the eigenvalues) and no two branches
+meet unless they are decoupled, so a tracked curve follows one eigenvalue branch through
+every veering wider than about ``min_step`` (the branch changes character there: whirl
+and mode labels belong to points, not to curves) and through every exact crossing of
+decoupled modes (which stays a crossing). Two sweeps of the same problem with the same
+``min_step`` therefore give the same curves at their shared points, except where a
+veering's width is close to ``min_step`` or where either sweep warns. The common case of
+well-separated modes costs one MAC matrix per interval, computed for all intervals at
+once, and no extra solve.
+
+Defaults: ``mac_min = 0.6``, ``mac_margin = 0.5``, ``closeness = 0.5``,
+``min_step = 1e-6 * max(|p_first|, |p_last|, p_last - p_first)`` (6e-4 rad/s on a 0-600
+rad/s sweep; pass it explicitly to compare sweeps over different ranges),
+``max_refinements = 30`` levels (a 2-point sweep still reaches ``min_step``),
+``max_inserted = 1024`` points per requested interval.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import partial
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from .errors import BladeshaftWarning, ModelError
+from .solve import single_threaded_blas
+
+__all__ = ["Batch", "Tracked", "track", "REPEATED_TOLERANCE", "INDISTINCT"]
+
+REPEATED_TOLERANCE = 1e-7
+"""Relative distance (on the largest ``|lambda|`` of the point) under which two
+eigenvalues count as repeated."""
+
+INDISTINCT = 0.2
+"""Zero-step swap margin ``2 - 2 MAC`` under which two modes' shapes count as the same
+(MAC > 0.9 at one point): such a pair is assigned on its eigenvalues."""
+
+_CHUNK = 256  # intervals per vectorized block (bounds the (m, n, n) temporaries)
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Batch:
+    """Modes at ``k`` parameter values, as returned by a tracker's ``solve`` callback.
+
+    Attributes
+    ----------
+    eigenvalues : (k, n) complex array
+        One eigenvalue per mode (``Im >= 0`` convention of :mod:`bladeshaft.solve`).
+    vectors : (k, n_dof, n) complex array
+        Eigenvectors (displacement part), column ``j`` for eigenvalue ``j``; any
+        normalization.
+    mass : (n_dof, n_dof) or (k, n_dof, n_dof) array
+        Mass matrix weighting the correlation, shared or one per point.
+    """
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    mass: np.ndarray
+
+    def __post_init__(self) -> None:
+        lam = np.array(self.eigenvalues, dtype=complex)
+        vec = np.array(self.vectors, dtype=complex)
+        mass = np.array(self.mass)
+        if lam.ndim != 2:
+            raise ModelError(f"Batch.eigenvalues must be (k, n); got shape {lam.shape}")
+        k, n = lam.shape
+        if vec.ndim != 3 or vec.shape[0] != k or vec.shape[2] != n:
+            raise ModelError(f"Batch.vectors must be ({k}, n_dof, {n}); got shape {vec.shape}")
+        d = vec.shape[1]
+        if mass.shape not in ((d, d), (k, d, d)):
+            raise ModelError(f"Batch.mass must be ({d}, {d}) or ({k}, {d}, {d}); got shape "
+                             f"{mass.shape}")
+        if not (np.all(np.isfinite(lam)) and np.all(np.isfinite(vec))
+                and np.all(np.isfinite(mass))):
+            raise ModelError("Batch eigenvalues, vectors and mass must be finite")
+        for name, value in (("eigenvalues", lam), ("vectors", vec), ("mass", mass)):
+            object.__setattr__(self, name, _readonly(value))
+
+    @property
+    def size(self) -> int:
+        """Number of parameter values ``k``."""
+        return self.eigenvalues.shape[0]
+
+    @property
+    def n_modes(self) -> int:
+        return self.eigenvalues.shape[1]
+
+    @property
+    def n_dof(self) -> int:
+        return self.vectors.shape[1]
+
+    @property
+    def shared_mass(self) -> bool:
+        return self.mass.ndim == 2
+
+
+@dataclass(frozen=True, eq=False)
+class Tracked:
+    """Modes of the requested points in curve order.
+
+    Curve ``j`` is the mode of index ``j`` at the first point (in the solver's order) and
+    its continuation along the parameter.
+
+    Attributes
+    ----------
+    parameters : (K,) array
+        The requested parameter values.
+    permutations : (K, n) int array
+        ``permutations[k, j]`` is the index, in the solver's output at point ``k``, of
+        curve ``j``.
+    eigenvalues : (K, n) complex array
+        Eigenvalue of curve ``j`` at point ``k``.
+    vectors : (K, n_dof, n) complex array
+        Its eigenvector as the solver gave it, except inside repeated-eigenvalue blocks
+        (replaced by the projected neighbour vectors, unit mass norm).
+    inserted : (R,) array
+        Parameter values of the refinement points (sorted; internal, for diagnostics).
+    smallest_step : float
+        Smallest interval of the finest grid (``inf`` for a single point).
+    crossings : tuple of (float, float)
+        Finest intervals in which two curves were followed through a crossing.
+    unresolved : tuple of (float, float)
+        Finest intervals whose assignment stayed ambiguous (a warning was issued).
+    n_solved : int
+        Number of parameter values solved in all (requested + inserted).
+    """
+
+    parameters: np.ndarray
+    permutations: np.ndarray
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    inserted: np.ndarray
+    smallest_step: float
+    crossings: tuple[tuple[float, float], ...] = field(default=())
+    unresolved: tuple[tuple[float, float], ...] = field(default=())
+    n_solved: int = 0
+
+    @property
+    def n_inserted(self) -> int:
+        return int(self.inserted.size)
+
+    @property
+    def n_modes(self) -> int:
+        return int(self.eigenvalues.shape[1])
+
+
+# ------------------------------------------------------------------------- helpers
+def _mass_times(mass: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``M x`` for a real (or complex) mass, shared (d, d) or stacked (k, d, d)."""
+    if np.iscomplexobj(mass):
+        return mass @ x
+    return (mass @ x.real) + 1j * (mass @ x.imag)
+
+
+def _herm(a: np.ndarray) -> np.ndarray:
+    return a.conj().swapaxes(-1, -2)
+
+
+def _repeated_blocks(lam: np.ndarray) -> list[np.ndarray]:
+    """Index groups (size >= 2) of eigenvalues of one point within the tolerance."""
+    scale = max(float(np.max(np.abs(lam), initial=0.0)), 1.0)
+    tol = REPEATED_TOLERANCE * scale
+    done = np.zeros(lam.size, dtype=bool)
+    blocks = []
+    for i in range(lam.size):
+        if done[i]:
+            continue
+        block = np.flatnonzero(np.abs(lam - lam[i]) <= tol)
+        done[block] = True
+        if block.size >= 2:
+            blocks.append(block)
+    return blocks
+
+
+def _candidates(lam: np.ndarray) -> np.ndarray:
+    """(k,) mask of the points that may hold repeated eigenvalues (cheap, vectorized)."""
+    if lam.shape[1] < 2:
+        return np.zeros(lam.shape[0], dtype=bool)
+    tol = (REPEATED_TOLERANCE * np.maximum(np.max(np.abs(lam), axis=1), 1.0))[:, None]
+    # two close eigenvalues are close in both parts, hence neighbours in both sortings
+    return np.logical_and(*(np.any(np.diff(np.sort(part, axis=1), axis=1) <= tol, axis=1)
+                            for part in (lam.imag, lam.real)))
+
+
+def _resolve_blocks(vectors, blocks, guide, mass) -> np.ndarray:
+    """Replace each repeated block by the guide vectors projected onto it (unit M norm)."""
+    out = vectors.copy()
+    for block in blocks:
+        basis = vectors[:, block]
+        mbasis = _mass_times(mass, basis)
+        coeff = np.linalg.solve(_herm(basis) @ mbasis, _herm(mbasis) @ guide)
+        proj = basis @ coeff  # (n_dof, n_guide)
+        weight = np.sum(proj.conj() * _mass_times(mass, proj), axis=0).real
+        new = proj[:, np.argsort(-weight, kind="stable")[: block.size]]
+        norm = np.sqrt(np.sum(new.conj() * _mass_times(mass, new), axis=0).real)
+        out[:, block] = new / np.where(norm > 0, norm, 1.0)
+    return out
+
+
+@dataclass
+class _Options:
+    mac_min: float
+    mac_margin: float
+    closeness: float
+    min_step: float
+
+
+@dataclass
+class _Verdict:
+    sigma: np.ndarray  # (m, n) assignment: index at a -> index at b
+    mac_ok: np.ndarray  # (m,) correlation clear-cut
+    meet: np.ndarray  # (m,) two curves meet inside and could hide a veering
+    crossing: np.ndarray  # (m,) two curves meet, accepted as a crossing (decoupled)
+
+    @staticmethod
+    def concatenate(parts: list[_Verdict]) -> _Verdict:
+        return _Verdict(*(np.concatenate([getattr(v, f) for v in parts])
+                          for f in ("sigma", "mac_ok", "meet", "crossing")))
+
+
+def _assign(w: np.ndarray) -> np.ndarray:
+    """Optimal assignments of a stack of correlation matrices (m, n, n) -> (m, n)."""
+    n = w.shape[1]
+    sigma = np.argmax(w, axis=2)
+    is_perm = np.all(np.sort(sigma, axis=1) == np.arange(n), axis=1)
+    for i in np.flatnonzero(~is_perm):  # rows' maxima collide: solve the assignment
+        rows, cols = linear_sum_assignment(-w[i])
+        sigma[i] = cols[np.argsort(rows)]
+    return sigma
+
+
+def _mac(xa, mxa, xb, mxb, shared: bool = True) -> np.ndarray:
+    """Mass-weighted MAC of a stack of unit-mass-norm vector sets, (m, n, n)."""
+    g = _herm(mxa) @ xb  # = Xa^H M Xb for a shared symmetric mass
+    if not shared:
+        g = 0.5 * (g + _herm(xa) @ mxb)  # symmetric in the two ends' masses
+    return g.real**2 + g.imag**2
+
+
+def _evaluate(la, xa, mxa, lb, xb, mxb, h, opts: _Options, shared: bool = True) -> _Verdict:
+    """Clear-cut test of m intervals at once (module docstring, step 2)."""
+    m, n = la.shape
+    eye = np.eye(n, dtype=bool)
+    p = _mac(xa, mxa, xb, mxb, shared)
+    sigma = _assign(p)
+    ident = np.all(sigma == np.arange(n), axis=1)
+
+    def margins(sig):
+        q = p if np.all(ident) else np.take_along_axis(p, sig[:, None, :], axis=2)
+        d = np.diagonal(q, axis1=1, axis2=2)  # q[i, r, c] = p[i, r, sig[c]]
+        swap = d[:, :, None] + d[:, None, :] - q - q.swapaxes(1, 2)
+        swap[:, eye] = np.inf
+        return q, d, swap
+
+    q, d, swap = margins(sigma)
+    mode_ok = d >= opts.mac_min  # (m, n)
+    mac_ok = np.all(mode_ok, axis=1) & np.all(swap >= opts.mac_margin, axis=(1, 2))
+    hard = np.flatnonzero(~mac_ok)
+    if hard.size:
+        mac_ok[hard] = _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok,
+                                   opts, shared)
+        ident = np.all(sigma == np.arange(n), axis=1)
+        q = margins(sigma)[0]  # sigma may have been corrected on eigenvalues
+    # secants of every pair of assigned curves: d(t) = d0 + t (d1 - d0)
+    lbs = lb if np.all(ident) else np.take_along_axis(lb, sigma, axis=1)
+    d0 = la[:, :, None] - la[:, None, :]
+    d1 = lbs[:, :, None] - lbs[:, None, :]
+    # a secant passing closer than closeness <= 1/sqrt(2) times the nearer end distance
+    # has Re(conj(d0) d1) < 0 (its foot z, ends z - a u, z + b u: |z|^2 < a b): only
+    # those pairs are examined
+    cand = np.triu(np.ones((n, n), dtype=bool), 1)[None]
+    if opts.closeness <= np.sqrt(0.5):
+        cand = cand & ((d0.conj() * d1).real < 0)
+    i, r, c = np.nonzero(cand)
+    meet = np.zeros(m, dtype=bool)
+    crossing = np.zeros(m, dtype=bool)
+    if i.size:
+        e0, e1 = d0[i, r, c], d1[i, r, c]
+        de = e1 - e0
+        den = np.abs(de) ** 2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(den > 0, -(e0.conj() * de).real / den, 0.0)
+        end = np.minimum(np.abs(e0), np.abs(e1))
+        scale = np.maximum(np.max(np.abs(np.concatenate([la, lb], axis=1)), axis=1), 1.0)
+        near = ((t > 0) & (t < 1) & (np.abs(e0 + t * de) < opts.closeness * end)
+                & (end > REPEATED_TOLERANCE * scale[i]))  # repeated: resolved already
+        # bound on the width of a veering hidden in the step
+        width = h[i] * np.sqrt(np.maximum(q[i, r, c], q[i, c, r]))
+        decoupled = width < opts.min_step
+        meet[i[near & ~decoupled]] = True
+        crossing[i[near & decoupled]] = True
+    return _Verdict(sigma=sigma, mac_ok=mac_ok, meet=meet, crossing=crossing)
+
+
+def _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok, opts,
+                shared) -> np.ndarray:
+    """Intervals failing the absolute correlation test: judge every pair against what its
+    vectors can tell at all, and decide vector-indistinct pairs on eigenvalues.
+
+    At a zero step the swap margin of modes ``r, c`` is ``2 - 2 S[r, c]``, ``S`` the MAC
+    between the two modes at the same point (distinct modes of a gyroscopic system
+    correlate). A pair passes when the step keeps ``mac_margin`` of that, or, for pairs
+    whose shapes are nearly the same (``2 - 2 S < INDISTINCT`` at either end, e.g. the
+    two members of a flutter pair), when their eigenvalues decide: the nearer pairing is
+    taken, and neither eigenvalue moves over the step by more than ``closeness`` times
+    their distance. Updates ``sigma`` in place; returns the new ``mac_ok`` of ``hard``.
+    """
+    sa = _mac(xa[hard], mxa[hard], xa[hard], mxa[hard], shared)
+    sb = _mac(xb[hard], mxb[hard], xb[hard], mxb[hard], shared)
+    out = np.zeros(hard.size, dtype=bool)
+    iu = np.triu_indices(la.shape[1], 1)
+    for j, i in enumerate(hard):
+        sig = sigma[i]
+        base = 2.0 - 2.0 * np.maximum(sa[j], sb[j][np.ix_(sig, sig)])
+        indistinct = base < INDISTINCT
+        absolute = swap[i] >= opts.mac_margin
+        ok = absolute | (~indistinct & (swap[i] >= opts.mac_margin * base))
+        good_mode = mode_ok[i].copy()
+        for r, c in zip(*np.nonzero(np.triu(indistinct & ~absolute, 1)), strict=True):
+            a_r, a_c, b_r, b_c = la[i, r], la[i, c], lb[i, sig[r]], lb[i, sig[c]]
+            if abs(a_r - b_c) + abs(a_c - b_r) < abs(a_r - b_r) + abs(a_c - b_c):
+                sig[r], sig[c] = sig[c], sig[r]
+                b_r, b_c = b_c, b_r
+            gap = min(abs(a_r - a_c), abs(b_r - b_c))
+            ok[r, c] = max(abs(b_r - a_r), abs(b_c - a_c)) < opts.closeness * gap
+            good_mode[[r, c]] = True  # the shapes cannot tell, the eigenvalues did
+        out[j] = np.all(good_mode) and np.all(ok[iu])
+    return out
+
+
+class _Points:
+    """Every solved point, in solve order (ids 0, 1, ...): parameter, eigenvalues,
+    vectors (repeated blocks resolved), their unit-mass-norm copies and ``M x`` of those,
+    stored in chunks (one per ``solve`` batch)."""
+
+    def __init__(self):
+        self.chunks: list[dict[str, np.ndarray]] = []
+        self.starts: list[int] = []
+        self.size = 0
+
+    def add(self, params, lam, vec, mass) -> np.ndarray:
+        mx = _mass_times(mass, vec)
+        norm2 = np.sum(vec.real * mx.real + vec.imag * mx.imag, axis=1)  # x^H M x
+        if np.all(np.abs(norm2 - 1.0) <= 1e-12):  # already unit mass norm (solve.py's)
+            xn = vec
+        else:
+            norm = np.sqrt(np.maximum(norm2, 1e-300))[:, None, :]
+            xn, mx = vec / norm, mx / norm
+        self.chunks.append({"p": params, "lam": lam, "vec": vec, "xn": xn, "mx": mx})
+        self.starts.append(self.size)
+        self.size += params.size
+        return self.starts[-1] + np.arange(params.size)
+
+    def gather(self, ids: np.ndarray, *keys: str) -> list[np.ndarray]:
+        ids = np.asarray(ids, dtype=np.int64)
+        which = np.searchsorted(self.starts, ids, side="right") - 1
+        out = []
+        for key in keys:
+            first = self.chunks[0][key]
+            arr = np.empty((ids.size,) + first.shape[1:], dtype=first.dtype)
+            for c in np.unique(which):
+                sel = which == c
+                arr[sel] = self.chunks[c][key][ids[sel] - self.starts[c]]
+            out.append(arr)
+        return out
+
+
+def _check_batch(batch, k, n, d, what) -> Batch:
+    if not isinstance(batch, Batch):
+        raise ModelError(f"solve must return a bladeshaft.tracking.Batch; got "
+                         f"{type(batch).__name__} ({what})")
+    if batch.size != k or (n is not None and (batch.n_modes, batch.n_dof) != (n, d)):
+        want = f"{k} points" + ("" if n is None else f" of {n} modes and {d} DOFs")
+        raise ModelError(f"solve returned {batch.size} points of {batch.n_modes} modes and "
+                         f"{batch.n_dof} DOFs; expected {want} ({what})")
+    if n is not None and batch.shared_mass != (batch.mass.ndim == 2):
+        raise ModelError(f"solve changed between a shared and a per-point mass ({what})")
+    return batch
+
+
+def _merge(intervals):
+    out = []
+    for a, b in sorted(intervals):
+        if out and a <= out[-1][1]:
+            out[-1] = (out[-1][0], max(b, out[-1][1]))
+        else:
+            out.append((a, b))
+    return out
+
+
+def _chunked(fn, m, *arrays):
+    if m <= _CHUNK:
+        return fn(*arrays)
+    return _Verdict.concatenate([fn(*(a[s] for a in arrays))
+                                 for s in (slice(i, i + _CHUNK) for i in range(0, m, _CHUNK))])
+
+
+# --------------------------------------------------------------------------- track
+def track(
+    solve: Callable[[np.ndarray], Batch],
+    parameters,
+    *,
+    max_refinements: int = 30,
+    max_inserted: int = 1024,
+    min_step: float | None = None,
+    mac_min: float = 0.6,
+    mac_margin: float = 0.5,
+    closeness: float = 0.5,
+) -> Tracked:
+    """Follow the eigenvalue branches of ``solve`` over ``parameters`` by continuation.
+
+    Parameters
+    ----------
+    solve : callable
+        ``solve(values) -> Batch`` for a 1-D float array of parameter values; called once
+        on ``parameters`` and then once per refinement level on the inserted midpoints.
+    parameters : (K,) array_like
+        Strictly increasing parameter values (e.g. speeds [rad/s]).
+    max_refinements : int
+        Maximum bisection depth of any interval (default 30).
+    max_inserted : int
+        Maximum number of refinement points inside any one requested interval (default
+        1024): a safety bound on the cost where ambiguity is not local.
+    min_step : float, optional
+        No interval is bisected below this step, in the parameter's unit (default
+        ``1e-6 * max(|p_first|, |p_last|, p_last - p_first)``); also the veering width
+        under which two meeting curves count as crossing.
+    mac_min, mac_margin, closeness : float
+        Thresholds of the clear-cut test (module docstring).
+
+    Returns
+    -------
+    Tracked
+
+    Warns
+    -----
+    BladeshaftWarning
+        Naming the parameter intervals where the assignment stayed ambiguous at the
+        finest level.
+    """
+    params = np.array(parameters, dtype=float).reshape(-1)
+    if params.size == 0:
+        raise ModelError("parameters must hold at least one value")
+    if not np.all(np.isfinite(params)):
+        raise ModelError("parameters must be finite")
+    if params.size > 1 and np.any(np.diff(params) <= 0):
+        raise ModelError("parameters must be strictly increasing")
+    if int(max_refinements) != max_refinements or max_refinements < 0:
+        raise ModelError(f"max_refinements must be an integer >= 0; got {max_refinements!r}")
+    if int(max_inserted) != max_inserted or max_inserted < 0:
+        raise ModelError(f"max_inserted must be an integer >= 0; got {max_inserted!r}")
+    if min_step is None:
+        min_step = 1e-6 * max(abs(params[0]), abs(params[-1]), params[-1] - params[0])
+    if not (np.isfinite(min_step) and min_step >= 0):
+        raise ModelError(f"min_step must be finite and >= 0; got {min_step!r}")
+    for name, value in (("mac_min", mac_min), ("mac_margin", mac_margin),
+                        ("closeness", closeness)):
+        if not np.isfinite(value):
+            raise ModelError(f"{name} must be finite; got {value!r}")
+    opts = _Options(float(mac_min), float(mac_margin), float(closeness), float(min_step))
+    with single_threaded_blas():
+        return _track(solve, params, int(max_refinements), int(max_inserted), opts)
+
+
+def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
+    k_req = params.size
+    batch = _check_batch(solve(params.copy()), k_req, None, None, "the requested points")
+    n, d = batch.n_modes, batch.n_dof
+    lam0, vec0 = batch.eigenvalues, batch.vectors
+
+    def mass_of(b: Batch, i: int) -> np.ndarray:
+        return b.mass if b.shared_mass else b.mass[i]
+
+    # repeated blocks: the first point against the second one, then each point against
+    # its (resolved) left neighbour, in order
+    if k_req > 1:
+        for i in np.flatnonzero(_candidates(lam0)):
+            blocks = _repeated_blocks(lam0[i])
+            if blocks:
+                if not vec0.flags.writeable:
+                    vec0 = vec0.copy()
+                guide = vec0[1] if i == 0 else vec0[i - 1]
+                vec0[i] = _resolve_blocks(vec0[i], blocks, guide, mass_of(batch, i))
+    pts = _Points()
+    pts.add(params, lam0, vec0, batch.mass)
+
+    accepted: dict[tuple[int, int], np.ndarray] = {}
+    split: dict[tuple[int, int], int] = {}
+    crossings, unresolved = [], []
+    if k_req > 1:
+        c0 = pts.chunks[0]
+        left = np.arange(k_req - 1)
+        right = left + 1
+        pa, pb = params[:-1], params[1:]
+        evaluate = partial(_evaluate, opts=opts, shared=batch.shared_mass)
+        verdict = _chunked(evaluate, k_req - 1,
+                           lam0[:-1], c0["xn"][:-1], c0["mx"][:-1],
+                           lam0[1:], c0["xn"][1:], c0["mx"][1:], pb - pa)
+        root = np.arange(k_req - 1)  # the requested interval each pending one lies in
+        budget = np.zeros(k_req - 1, dtype=np.int64)  # points inserted per requested one
+        level = 0
+        while True:
+            h = pb - pa
+            ok = verdict.mac_ok & ~verdict.meet
+            finest = 0.5 * h < opts.min_step
+            want = ~ok & ~finest
+            grow = np.bincount(root[want], minlength=k_req - 1)
+            blocked = want & ((level >= max_refinements)
+                              | (budget[root] + grow[root] > max_inserted))
+            refine = want & ~blocked
+            for i in np.flatnonzero(~refine):
+                accepted[(int(left[i]), int(right[i]))] = verdict.sigma[i]
+                if ok[i]:
+                    if verdict.crossing[i]:
+                        crossings.append((float(pa[i]), float(pb[i])))
+                elif finest[i] and verdict.mac_ok[i]:  # a crossing narrower than min_step
+                    crossings.append((float(pa[i]), float(pb[i])))
+                else:
+                    unresolved.append((float(pa[i]), float(pb[i])))
+            idx = np.flatnonzero(refine)
+            if idx.size == 0:
+                break
+            level += 1
+            mids = 0.5 * (pa[idx] + pb[idx])
+            new = _check_batch(solve(mids.copy()), mids.size, n, d,
+                               f"refinement level {level}")
+            vec = new.vectors
+            guides = left[idx]
+            for i in np.flatnonzero(_candidates(new.eigenvalues)):
+                blocks = _repeated_blocks(new.eigenvalues[i])
+                if blocks:  # against the left neighbour
+                    if not vec.flags.writeable:
+                        vec = vec.copy()
+                    guide = pts.gather(guides[i:i + 1], "vec")[0][0]
+                    vec[i] = _resolve_blocks(vec[i], blocks, guide, mass_of(new, i))
+            ids = pts.add(mids, new.eigenvalues, vec, new.mass)
+            for i, mid in zip(idx, ids, strict=True):
+                split[(int(left[i]), int(right[i]))] = int(mid)
+            left = np.concatenate([left[idx], ids])
+            right = np.concatenate([ids, right[idx]])
+            budget += np.bincount(root[idx], minlength=k_req - 1)
+            root = np.concatenate([root[idx], root[idx]])
+            pa = np.concatenate([pa[idx], mids])
+            pb = np.concatenate([mids, pb[idx]])
+            la, xa, mxa = pts.gather(left, "lam", "xn", "mx")
+            lb, xb, mxb = pts.gather(right, "lam", "xn", "mx")
+            verdict = _chunked(evaluate, left.size,
+                               la, xa, mxa, lb, xb, mxb, pb - pa)
+
+    # compose the permutations along the finest grid
+    p_of = np.concatenate([c["p"] for c in pts.chunks])
+    perms = np.empty((k_req, n), dtype=np.int64)
+    perm = np.arange(n)
+    perms[0] = perm
+    smallest = np.inf
+    for k in range(k_req - 1):
+        stack = [(k, k + 1)]
+        while stack:
+            key = stack.pop()
+            mid = split.get(key)
+            if mid is not None:
+                stack.append((mid, key[1]))  # the right half after the left half
+                stack.append((key[0], mid))
+                continue
+            perm = accepted[key][perm]
+            smallest = min(smallest, p_of[key[1]] - p_of[key[0]])
+        perms[k + 1] = perm
+
+    eigenvalues = np.take_along_axis(lam0, perms, axis=1)
+    vectors = np.take_along_axis(vec0, perms[:, None, :], axis=2)
+    inserted = np.sort(p_of[k_req:])
+    if unresolved:
+        spans = _merge(unresolved)
+        shown = ", ".join(f"[{a:.6g}, {b:.6g}]" for a, b in spans[:8])
+        more = f" and {len(spans) - 8} more" if len(spans) > 8 else ""
+        warnings.warn(
+            f"mode tracking: the assignment between neighbouring points stayed ambiguous "
+            f"at the finest refinement (minimum step {opts.min_step:.3g}, at most "
+            f"{max_refinements} levels, {max_inserted} points per requested interval) in "
+            f"parameter interval(s) {shown}{more}; there the "
+            f"curves follow the best eigenvector correlation (coalescing eigenvalues, a "
+            f"zero-frequency passage or a persistent degeneracy?)",
+            BladeshaftWarning,
+            stacklevel=3,
+        )
+    return Tracked(
+        parameters=_readonly(params),
+        permutations=_readonly(perms),
+        eigenvalues=_readonly(eigenvalues),
+        vectors=_readonly(vectors),
+        inserted=_readonly(inserted),
+        smallest_step=float(smallest),
+        crossings=tuple(crossings),
+        unresolved=tuple(unresolved),
+        n_solved=int(pts.size),
+    )
