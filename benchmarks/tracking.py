@@ -52,7 +52,7 @@ def old_curves(sols, mass):
 
 def new_run(memo, speeds):
     """The new tracker with the requested points solved already, refinements not."""
-    fresh = MemoSolver(memo.rotor, **memo.options)
+    fresh = MemoSolver(memo.rotor, speed_rad_s=memo.speed, **memo.options)
     fresh.cache = {float(s): memo.cache[float(s)] for s in speeds}
     return track(fresh, speeds)
 

@@ -130,6 +130,23 @@ def test_coarse_sweep_stays_on_its_branch_through_the_veering(veering_412):
     assert differing(old_coarse, old_tracked(memo, fine_speeds)[rows], rtol=1e-8) > 0
 
 
+def test_log_spaced_stiffness_sweep_coarse_equals_fine():
+    """Over a factor on the shaft stiffness at 400 rad/s, bisected at geometric means."""
+    memo = MemoSolver(veering_rotor(n_pairs=6), speed_rad_s=400.0)
+    factors = np.geomspace(1e-2, 1e2, 801)
+    fine = track(memo, factors, spacing="log")
+    rows = np.arange(0, factors.size, 40)
+    coarse = track(memo, np.geomspace(1e-2, 1e2, 21), spacing="log")
+    assert differing(coarse.eigenvalues, fine.eigenvalues[rows], rtol=1e-8) == 0
+    assert coarse.n_inserted > 0
+    for tr in (coarse, fine):  # Hermitian and generic: every branch keeps its rank
+        assert np.all(tr.eigenvalues.real == 0)
+        assert np.all(np.diff(tr.eigenvalues.imag, axis=1) > 0)
+    old = differing(old_tracked(memo, coarse.parameters), old_tracked(memo, factors)[rows],
+                    rtol=1e-8)
+    assert old > 0  # control
+
+
 # ------------------------------------------------------------- isotropic crossings
 @pytest.fixture(scope="module")
 def fan():

@@ -61,25 +61,35 @@ def fan_rotor() -> Rotor:
 
 class MemoSolver:
     """``modal_solver`` that keeps every solution, so that sweeps of different
-    resolution (and the old tracker) share the solves of their common points."""
+    resolution (and the old tracker) share the solves of their common points.
 
-    def __init__(self, rotor: Rotor, **assembly_options):
-        self.rotor, self.options = rotor, assembly_options
+    The parameter is the spin speed, or with ``speed_rad_s`` given a factor on the
+    shaft stiffness at that speed (a stiffness sweep)."""
+
+    def __init__(self, rotor: Rotor, *, speed_rad_s: float | None = None,
+                 **assembly_options):
+        self.rotor, self.speed, self.options = rotor, speed_rad_s, assembly_options
         self.cache: dict[float, object] = {}
         self.calls: list[np.ndarray] = []
         self.mass = assemble(rotor, 0.0, **assembly_options).mass
 
-    def solutions(self, speeds) -> list:
-        with single_threaded_blas():
-            for s in speeds:
-                s = float(s)
-                if s not in self.cache:
-                    self.cache[s] = natural_modes(assemble(self.rotor, s, **self.options))
-        return [self.cache[float(s)] for s in speeds]
+    def matrices(self, value: float):
+        if self.speed is None:
+            return assemble(self.rotor, value, **self.options)
+        shaft = self.rotor.shaft.scaled(value)
+        return assemble(self.rotor.with_shaft(shaft), self.speed, **self.options)
 
-    def __call__(self, speeds: np.ndarray) -> Batch:
-        self.calls.append(np.array(speeds))
-        sols = self.solutions(speeds)
+    def solutions(self, values) -> list:
+        with single_threaded_blas():
+            for v in values:
+                v = float(v)
+                if v not in self.cache:
+                    self.cache[v] = natural_modes(self.matrices(v))
+        return [self.cache[float(v)] for v in values]
+
+    def __call__(self, values: np.ndarray) -> Batch:
+        self.calls.append(np.array(values))
+        sols = self.solutions(values)
         return Batch(eigenvalues=np.array([s.eigenvalues for s in sols]),
                      vectors=np.array([s.vectors for s in sols]), mass=self.mass)
 
@@ -96,3 +106,4 @@ def old_tracked(memo: MemoSolver, speeds) -> np.ndarray:
 def differing(coarse: np.ndarray, fine: np.ndarray, rtol: float = 1e-9) -> int:
     """Number of (point, curve) entries whose eigenvalues differ."""
     return int(np.sum(np.abs(coarse - fine) > rtol * np.abs(fine).max()))
+

@@ -197,7 +197,8 @@ class Tracked:
     inserted : (R,) array
         Parameter values of the refinement points (sorted; internal, for diagnostics).
     smallest_step : float
-        Smallest interval of the finest grid (``inf`` for a single point).
+        Smallest interval of the finest grid (``inf`` for a single point), a step of
+        ``ln(p)`` for ``spacing="log"``.
     crossings : tuple of (float, float)
         Finest intervals in which two curves were followed through a crossing.
     unresolved : tuple of (float, float)
@@ -487,6 +488,7 @@ def track(
     mac_min: float = 0.6,
     mac_margin: float = 0.5,
     closeness: float = 0.5,
+    spacing: str = "linear",
 ) -> Tracked:
     """Follow the eigenvalue branches of ``solve`` over ``parameters`` by continuation.
 
@@ -508,6 +510,11 @@ def track(
         under which two meeting curves count as crossing.
     mac_min, mac_margin, closeness : float
         Thresholds of the clear-cut test (module docstring).
+    spacing : {"linear", "log"}
+        ``"log"`` (positive parameters, e.g. a stiffness factor swept over decades):
+        bisect at geometric means; ``min_step`` and :attr:`Tracked.smallest_step` are
+        then steps of ``ln(p)`` (default ``min_step``: ``1e-6 * max(1, ln(p_last /
+        p_first))``).
 
     Returns
     -------
@@ -530,8 +537,18 @@ def track(
         raise ModelError(f"max_refinements must be an integer >= 0; got {max_refinements!r}")
     if int(max_inserted) != max_inserted or max_inserted < 0:
         raise ModelError(f"max_inserted must be an integer >= 0; got {max_inserted!r}")
+    if spacing == "linear":
+        coords = params
+    elif spacing == "log":
+        if np.any(params <= 0):
+            raise ModelError("spacing 'log' needs parameters > 0")
+        coords = np.log(params)
+    else:
+        raise ModelError(f"spacing must be 'linear' or 'log'; got {spacing!r}")
     if min_step is None:
-        min_step = 1e-6 * max(abs(params[0]), abs(params[-1]), params[-1] - params[0])
+        span = coords[-1] - coords[0]
+        min_step = 1e-6 * (max(abs(params[0]), abs(params[-1]), span) if spacing == "linear"
+                           else max(1.0, span))
     if not (np.isfinite(min_step) and min_step >= 0):
         raise ModelError(f"min_step must be finite and >= 0; got {min_step!r}")
     for name, value in (("mac_min", mac_min), ("mac_margin", mac_margin),
@@ -539,11 +556,32 @@ def track(
         if not np.isfinite(value):
             raise ModelError(f"{name} must be finite; got {value!r}")
     opts = _Options(float(mac_min), float(mac_margin), float(closeness), float(min_step))
+    to_param = (lambda c: c) if spacing == "linear" else np.exp
     with single_threaded_blas():
-        return _track(solve, params, int(max_refinements), int(max_inserted), opts)
+        out = _track(solve, params, coords, to_param, int(max_refinements),
+                     int(max_inserted), opts)
+    if out.unresolved:
+        spans = _merge(out.unresolved)
+        shown = ", ".join(f"[{a:.6g}, {b:.6g}]" for a, b in spans[:8])
+        more = f" and {len(spans) - 8} more" if len(spans) > 8 else ""
+        unit = "" if spacing == "linear" else " in ln(parameter)"
+        warnings.warn(
+            f"mode tracking: the assignment between neighbouring points stayed ambiguous "
+            f"at the finest refinement (minimum step {opts.min_step:.3g}{unit}, at most "
+            f"{max_refinements} levels, {max_inserted} points per requested interval) in "
+            f"parameter interval(s) {shown}{more}; there the curves follow the best "
+            f"eigenvector correlation (coalescing eigenvalues, a zero-frequency passage or "
+            f"a persistent degeneracy?)",
+            BladeshaftWarning,
+            stacklevel=2,
+        )
+    return out
 
 
-def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
+def _track(solve, params, coords, to_param, max_refinements, max_inserted,
+           opts) -> Tracked:
+    """The algorithm of the module docstring; bisects in ``coords`` (``params`` or their
+    logarithms), solves at ``to_param(coords)``."""
     k_req = params.size
     batch = _check_batch(solve(params.copy()), k_req, None, None, "the requested points")
     n, d = batch.n_modes, batch.n_dof
@@ -563,7 +601,7 @@ def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
                 guide = vec0[1] if i == 0 else vec0[i - 1]
                 vec0[i] = _resolve_blocks(vec0[i], blocks, guide, mass_of(batch, i))
     pts = _Points()
-    pts.add(params, lam0, vec0, batch.mass)
+    pts.add(coords, lam0, vec0, batch.mass)
 
     accepted: dict[tuple[int, int], np.ndarray] = {}
     split: dict[tuple[int, int], int] = {}
@@ -572,7 +610,7 @@ def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
         c0 = pts.chunks[0]
         left = np.arange(k_req - 1)
         right = left + 1
-        pa, pb = params[:-1], params[1:]
+        pa, pb = coords[:-1], coords[1:]  # interval ends, bisection coordinate
         evaluate = partial(_evaluate, opts=opts, shared=batch.shared_mass)
         verdict = _chunked(evaluate, k_req - 1,
                            lam0[:-1], c0["xn"][:-1], c0["mx"][:-1],
@@ -593,17 +631,17 @@ def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
                 accepted[(int(left[i]), int(right[i]))] = verdict.sigma[i]
                 if ok[i]:
                     if verdict.crossing[i]:
-                        crossings.append((float(pa[i]), float(pb[i])))
+                        crossings.append((pa[i], pb[i]))
                 elif finest[i] and verdict.mac_ok[i]:  # a crossing narrower than min_step
-                    crossings.append((float(pa[i]), float(pb[i])))
+                    crossings.append((pa[i], pb[i]))
                 else:
-                    unresolved.append((float(pa[i]), float(pb[i])))
+                    unresolved.append((pa[i], pb[i]))
             idx = np.flatnonzero(refine)
             if idx.size == 0:
                 break
             level += 1
             mids = 0.5 * (pa[idx] + pb[idx])
-            new = _check_batch(solve(mids.copy()), mids.size, n, d,
+            new = _check_batch(solve(to_param(mids)), mids.size, n, d,
                                f"refinement level {level}")
             vec = new.vectors
             guides = left[idx]
@@ -649,21 +687,13 @@ def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
 
     eigenvalues = np.take_along_axis(lam0, perms, axis=1)
     vectors = np.take_along_axis(vec0, perms[:, None, :], axis=2)
-    inserted = np.sort(p_of[k_req:])
-    if unresolved:
-        spans = _merge(unresolved)
-        shown = ", ".join(f"[{a:.6g}, {b:.6g}]" for a, b in spans[:8])
-        more = f" and {len(spans) - 8} more" if len(spans) > 8 else ""
-        warnings.warn(
-            f"mode tracking: the assignment between neighbouring points stayed ambiguous "
-            f"at the finest refinement (minimum step {opts.min_step:.3g}, at most "
-            f"{max_refinements} levels, {max_inserted} points per requested interval) in "
-            f"parameter interval(s) {shown}{more}; there the "
-            f"curves follow the best eigenvector correlation (coalescing eigenvalues, a "
-            f"zero-frequency passage or a persistent degeneracy?)",
-            BladeshaftWarning,
-            stacklevel=3,
-        )
+    inserted = np.sort(to_param(p_of[k_req:]))
+
+    def spans(intervals):  # requested ends exactly, inserted ones mapped back
+        exact = dict(zip(coords.tolist(), params.tolist(), strict=True))
+        return tuple((float(exact.get(a, to_param(a))), float(exact.get(b, to_param(b))))
+                     for a, b in intervals)
+
     return Tracked(
         parameters=_readonly(params),
         permutations=_readonly(perms),
@@ -671,7 +701,7 @@ def _track(solve, params, max_refinements, max_inserted, opts) -> Tracked:
         vectors=_readonly(vectors),
         inserted=_readonly(inserted),
         smallest_step=float(smallest),
-        crossings=tuple(crossings),
-        unresolved=tuple(unresolved),
+        crossings=spans(crossings),
+        unresolved=spans(unresolved),
         n_solved=int(pts.size),
     )
