@@ -147,6 +147,21 @@ def test_log_spaced_stiffness_sweep_coarse_equals_fine():
     assert old > 0  # control
 
 
+def test_persistent_degeneracy_of_a_stiffness_sweep_at_rest():
+    """At rest on an isotropic support every pair is double at every shaft stiffness:
+    the basis inside each pair is a free choice, which must not make the coarse sweep
+    ambiguous (a warning is an error here) nor its curves differ from the fine one's."""
+    memo = MemoSolver(fan_rotor(), speed_rad_s=0.0)
+    factors = np.geomspace(1e-3, 1e3, 301)
+    fine = track(memo, factors, spacing="log")
+    coarse = track(memo, factors[::25], spacing="log")
+    lam = fine.eigenvalues
+    assert np.allclose(np.sort(lam.imag, axis=1)[:, 0::2], np.sort(lam.imag, axis=1)[:, 1::2],
+                       rtol=1e-10)
+    assert differing(coarse.eigenvalues, lam[::25], rtol=1e-8) == 0
+    assert not coarse.unresolved and not fine.unresolved
+
+
 # ------------------------------------------------------------- isotropic crossings
 @pytest.fixture(scope="module")
 def fan():

@@ -14,11 +14,15 @@ Algorithm
 1. ``solve`` is called once on the requested points (one batch). At a point with a
    repeated eigenvalue (relative distance :data:`REPEATED_TOLERANCE` on the largest
    ``|lambda|``, e.g. every ND = 1 pair at rest on an isotropic support) the solver's
-   basis of the repeated space is arbitrary: it is replaced by the mass-orthogonal
-   projections of the neighbouring point's vectors on that space (the left neighbour,
-   or the right one for the first point), as the old tracker did. On an isotropic
-   support the rest point thus splits into the pure forward and backward whirls of the
-   first nonzero speed, whatever that speed.
+   basis of the repeated space is arbitrary. Inside an interval the repeated space at
+   one end takes the basis that the other end's vectors induce on it (their
+   mass-orthogonal projections, as the old tracker did with the previous point), so
+   the tests below do not depend on that choice; once the finest grid is known, each
+   such point is resolved for good against its left neighbour on that grid (the first
+   point against its right neighbour) and the assignments next to it are redone with
+   those vectors. On an isotropic support the rest point thus splits into the pure
+   forward and backward whirls of the first nonzero speed, whatever that speed; a
+   degeneracy that persists (a stiffness sweep at rest) is carried along the grid.
 2. Each interval ``[a, b]`` of step ``h`` gets the mass-weighted MAC matrix ``P[i, j]``
    between mode ``i`` at ``a`` and mode ``j`` at ``b`` and the assignment ``sigma`` that
    maximizes ``sum_i P[i, sigma(i)]`` (the rows' maxima when they form a permutation,
@@ -193,7 +197,7 @@ class Tracked:
         Eigenvalue of curve ``j`` at point ``k``.
     vectors : (K, n_dof, n) complex array
         Its eigenvector as the solver gave it, except inside repeated-eigenvalue blocks
-        (replaced by the projected neighbour vectors, unit mass norm).
+        (replaced by the projected neighbour's vectors, unit mass norm).
     inserted : (R,) array
         Parameter values of the refinement points (sorted; internal, for diagnostics).
     smallest_step : float
@@ -411,16 +415,18 @@ def _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok, opts,
 
 
 class _Points:
-    """Every solved point, in solve order (ids 0, 1, ...): parameter, eigenvalues,
-    vectors (repeated blocks resolved), their unit-mass-norm copies and ``M x`` of those,
-    stored in chunks (one per ``solve`` batch)."""
+    """Every solved point, in solve order (ids 0, 1, ...): bisection coordinate,
+    eigenvalues, the solver's vectors, their unit-mass-norm copies and ``M x`` of those,
+    in chunks (one per ``solve`` batch), and the repeated-eigenvalue blocks of the few
+    points that have some."""
 
     def __init__(self):
-        self.chunks: list[dict[str, np.ndarray]] = []
+        self.chunks: list[dict] = []
         self.starts: list[int] = []
         self.size = 0
+        self.blocks: dict[int, list[np.ndarray]] = {}
 
-    def add(self, params, lam, vec, mass) -> np.ndarray:
+    def add(self, coords, lam, vec, mass) -> np.ndarray:
         mx = _mass_times(mass, vec)
         norm2 = np.sum(vec.real * mx.real + vec.imag * mx.imag, axis=1)  # x^H M x
         if np.all(np.abs(norm2 - 1.0) <= 1e-12):  # already unit mass norm (solve.py's)
@@ -428,10 +434,28 @@ class _Points:
         else:
             norm = np.sqrt(np.maximum(norm2, 1e-300))[:, None, :]
             xn, mx = vec / norm, mx / norm
-        self.chunks.append({"p": params, "lam": lam, "vec": vec, "xn": xn, "mx": mx})
+        ids = self.size + np.arange(coords.size)
+        for i in np.flatnonzero(_candidates(lam)):
+            blocks = _repeated_blocks(lam[i])
+            if blocks:
+                self.blocks[int(ids[i])] = blocks
+        self.chunks.append({"p": coords, "lam": lam, "vec": vec, "xn": xn, "mx": mx,
+                            "mass": mass})
         self.starts.append(self.size)
-        self.size += params.size
-        return self.starts[-1] + np.arange(params.size)
+        self.size += coords.size
+        return ids
+
+    def _where(self, i: int) -> tuple[dict, int]:
+        c = int(np.searchsorted(self.starts, i, side="right")) - 1
+        return self.chunks[c], i - self.starts[c]
+
+    def mass(self, i: int) -> np.ndarray:
+        chunk, j = self._where(i)
+        return chunk["mass"] if chunk["mass"].ndim == 2 else chunk["mass"][j]
+
+    def get(self, i: int, key: str) -> np.ndarray:
+        chunk, j = self._where(i)
+        return chunk[key][j]
 
     def gather(self, ids: np.ndarray, *keys: str) -> list[np.ndarray]:
         ids = np.asarray(ids, dtype=np.int64)
@@ -445,6 +469,29 @@ class _Points:
                 arr[sel] = self.chunks[c][key][ids[sel] - self.starts[c]]
             out.append(arr)
         return out
+
+    def localize(self, left, right, xa, mxa, xb, mxb):
+        """Inside an interval, a repeated block at one end takes the basis the other end
+        induces on it (projection): the test then does not depend on how the solver, or
+        an earlier neighbour, happened to choose that basis. Returns copies if changed."""
+        if not self.blocks:
+            return xa, mxa, xb, mxb
+        hit = [i for i, (a, b) in enumerate(zip(left.tolist(), right.tolist(), strict=True))
+               if a in self.blocks or b in self.blocks]
+        if not hit:
+            return xa, mxa, xb, mxb
+        xa, mxa, xb, mxb = (np.array(x) for x in (xa, mxa, xb, mxb))
+        for i in hit:
+            a, b = int(left[i]), int(right[i])
+            if b in self.blocks:
+                m = self.mass(b)
+                xb[i] = _resolve_blocks(xb[i], self.blocks[b], xa[i], m)
+                mxb[i] = _mass_times(m, xb[i])
+            else:
+                m = self.mass(a)
+                xa[i] = _resolve_blocks(xa[i], self.blocks[a], xb[i], m)
+                mxa[i] = _mass_times(m, xa[i])
+        return xa, mxa, xb, mxb
 
 
 def _check_batch(batch, k, n, d, what) -> Batch:
@@ -585,23 +632,9 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
     k_req = params.size
     batch = _check_batch(solve(params.copy()), k_req, None, None, "the requested points")
     n, d = batch.n_modes, batch.n_dof
-    lam0, vec0 = batch.eigenvalues, batch.vectors
-
-    def mass_of(b: Batch, i: int) -> np.ndarray:
-        return b.mass if b.shared_mass else b.mass[i]
-
-    # repeated blocks: the first point against the second one, then each point against
-    # its (resolved) left neighbour, in order
-    if k_req > 1:
-        for i in np.flatnonzero(_candidates(lam0)):
-            blocks = _repeated_blocks(lam0[i])
-            if blocks:
-                if not vec0.flags.writeable:
-                    vec0 = vec0.copy()
-                guide = vec0[1] if i == 0 else vec0[i - 1]
-                vec0[i] = _resolve_blocks(vec0[i], blocks, guide, mass_of(batch, i))
+    lam0 = batch.eigenvalues
     pts = _Points()
-    pts.add(coords, lam0, vec0, batch.mass)
+    pts.add(coords, lam0, batch.vectors, batch.mass)
 
     accepted: dict[tuple[int, int], np.ndarray] = {}
     split: dict[tuple[int, int], int] = {}
@@ -612,9 +645,10 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
         right = left + 1
         pa, pb = coords[:-1], coords[1:]  # interval ends, bisection coordinate
         evaluate = partial(_evaluate, opts=opts, shared=batch.shared_mass)
-        verdict = _chunked(evaluate, k_req - 1,
-                           lam0[:-1], c0["xn"][:-1], c0["mx"][:-1],
-                           lam0[1:], c0["xn"][1:], c0["mx"][1:], pb - pa)
+        xa, mxa, xb, mxb = pts.localize(left, right, c0["xn"][:-1], c0["mx"][:-1],
+                                        c0["xn"][1:], c0["mx"][1:])
+        verdict = _chunked(evaluate, k_req - 1, lam0[:-1], xa, mxa, lam0[1:], xb, mxb,
+                           pb - pa)
         root = np.arange(k_req - 1)  # the requested interval each pending one lies in
         budget = np.zeros(k_req - 1, dtype=np.int64)  # points inserted per requested one
         level = 0
@@ -643,16 +677,7 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
             mids = 0.5 * (pa[idx] + pb[idx])
             new = _check_batch(solve(to_param(mids)), mids.size, n, d,
                                f"refinement level {level}")
-            vec = new.vectors
-            guides = left[idx]
-            for i in np.flatnonzero(_candidates(new.eigenvalues)):
-                blocks = _repeated_blocks(new.eigenvalues[i])
-                if blocks:  # against the left neighbour
-                    if not vec.flags.writeable:
-                        vec = vec.copy()
-                    guide = pts.gather(guides[i:i + 1], "vec")[0][0]
-                    vec[i] = _resolve_blocks(vec[i], blocks, guide, mass_of(new, i))
-            ids = pts.add(mids, new.eigenvalues, vec, new.mass)
+            ids = pts.add(mids, new.eigenvalues, new.vectors, new.mass)
             for i, mid in zip(idx, ids, strict=True):
                 split[(int(left[i]), int(right[i]))] = int(mid)
             left = np.concatenate([left[idx], ids])
@@ -663,27 +688,61 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
             pb = np.concatenate([mids, pb[idx]])
             la, xa, mxa = pts.gather(left, "lam", "xn", "mx")
             lb, xb, mxb = pts.gather(right, "lam", "xn", "mx")
+            xa, mxa, xb, mxb = pts.localize(left, right, xa, mxa, xb, mxb)
             verdict = _chunked(evaluate, left.size,
                                la, xa, mxa, lb, xb, mxb, pb - pa)
 
+    # the finest grid, in order
+    grid = [0]
+    for k in range(k_req - 1):
+        stack = [(k, k + 1)]
+        while stack:
+            key = stack.pop()
+            mid = split.get(key)
+            if mid is None:
+                grid.append(key[1])
+            else:
+                stack.append((mid, key[1]))  # the right half after the left half
+                stack.append((key[0], mid))
+    # repeated blocks, once and for all along the finest grid: each against its left
+    # neighbour's final vectors (the first point against its right neighbour), and the
+    # assignments of the intervals touching them redone with those bases
+    final: dict[int, np.ndarray] = {}
+    if pts.blocks and len(grid) > 1:
+        for pos, i in enumerate(grid):
+            if i in pts.blocks:
+                g = grid[pos - 1] if pos else grid[1]
+                guide = final[g] if g in final else pts.get(g, "xn")
+                final[i] = _resolve_blocks(pts.get(i, "xn"), pts.blocks[i], guide,
+                                           pts.mass(i))
+        touch = [(a, b) for a, b in zip(grid[:-1], grid[1:], strict=True)
+                 if a in final or b in final]
+        xa = np.array([final[a] if a in final else pts.get(a, "xn") for a, _ in touch])
+        xb = np.array([final[b] if b in final else pts.get(b, "xn") for _, b in touch])
+        mxa = np.array([_mass_times(pts.mass(a), x) for (a, _), x in zip(touch, xa,
+                                                                          strict=True)])
+        mxb = np.array([_mass_times(pts.mass(b), x) for (_, b), x in zip(touch, xb,
+                                                                          strict=True)])
+        sigma = _assign(_mac(xa, mxa, xb, mxb, batch.shared_mass))
+        for key, sig in zip(touch, sigma, strict=True):
+            accepted[key] = sig
     # compose the permutations along the finest grid
     p_of = np.concatenate([c["p"] for c in pts.chunks])
     perms = np.empty((k_req, n), dtype=np.int64)
     perm = np.arange(n)
     perms[0] = perm
     smallest = np.inf
-    for k in range(k_req - 1):
-        stack = [(k, k + 1)]
-        while stack:
-            key = stack.pop()
-            mid = split.get(key)
-            if mid is not None:
-                stack.append((mid, key[1]))  # the right half after the left half
-                stack.append((key[0], mid))
-                continue
-            perm = accepted[key][perm]
-            smallest = min(smallest, p_of[key[1]] - p_of[key[0]])
-        perms[k + 1] = perm
+    for a, b in zip(grid[:-1], grid[1:], strict=True):
+        perm = accepted[(a, b)][perm]
+        smallest = min(smallest, p_of[b] - p_of[a])
+        if b < k_req:
+            perms[b] = perm
+    vec0 = batch.vectors
+    if final:
+        vec0 = vec0.copy()
+        for i, v in final.items():
+            if i < k_req:
+                vec0[i] = v
 
     eigenvalues = np.take_along_axis(lam0, perms, axis=1)
     vectors = np.take_along_axis(vec0, perms[:, None, :], axis=2)
