@@ -1,0 +1,766 @@
+"""Mode tracking by continuation, independent of the sweep's resolution.
+
+A tracked curve is an eigenvalue branch followed by continuation in the swept parameter
+``p`` (spin speed, stiffness factor, ...), not the chain of best eigenvector matches
+between whatever sweep points happen to be given. The tracker refines adaptively between
+the given points wherever the assignment of one point's modes to the next one's is not
+clear-cut, and assigns across the finest level, so the curves of a sweep equal those of
+any finer sweep at the shared points. It only sees eigenvalues, eigenvectors and a mass
+matrix through a ``solve`` callback (:class:`Batch`); how the eigenproblems are assembled
+and solved is not its business.
+
+Algorithm
+---------
+1. ``solve`` is called once on the requested points (one batch). At a point with a
+   repeated eigenvalue (relative distance :data:`REPEATED_TOLERANCE` on the largest
+   ``|lambda|``, e.g. every ND = 1 pair at rest on an isotropic support) the solver's
+   basis of the repeated space is arbitrary. Inside an interval the repeated space at
+   one end takes the basis that the other end's vectors induce on it (their
+   mass-orthogonal projections, as the old tracker did with the previous point), so
+   the tests below do not depend on that choice; once the finest grid is known, each
+   such point is resolved for good against its left neighbour on that grid (the first
+   point against its right neighbour) and the assignments next to it are redone with
+   those vectors. On an isotropic support the rest point thus splits into the pure
+   forward and backward whirls of the first nonzero speed, whatever that speed; a
+   degeneracy that persists (a stiffness sweep at rest) is carried along the grid.
+2. Each interval ``[a, b]`` of step ``h`` gets the mass-weighted MAC matrix ``P[i, j]``
+   between mode ``i`` at ``a`` and mode ``j`` at ``b`` and the assignment ``sigma`` that
+   maximizes ``sum_i P[i, sigma(i)]`` (the rows' maxima when they form a permutation,
+   else ``scipy.optimize.linear_sum_assignment``). The interval is **clear-cut** when
+   both of these hold:
+
+   - correlation: every mode correlates with its partner, ``P[i, sigma(i)] >=
+     mac_min``, and swapping the partners of any two modes ``i, k`` loses at least
+     ``mac_margin``: ``P[i, sigma(i)] + P[k, sigma(k)] - P[i, sigma(k)] - P[k, sigma(i)]
+     >= mac_margin`` (the second-best choice is well separated from the best, for every
+     mode). Distinct modes of a gyroscopic system need not have mass-orthogonal
+     displacement shapes: the MAC ``S[i, k]`` between two modes at the *same* point can
+     be large, and then even a zero step leaves only the margin ``2 - 2 S[i, k]``. A
+     pair failing the absolute test therefore passes when the step keeps ``mac_margin``
+     of that zero-step margin (the worse of the two ends); and a pair whose shapes are
+     nearly the same (zero-step margin below :data:`INDISTINCT`, e.g. the two members
+     of a flutter pair, ``-s + i w`` and ``s + i w`` with one shape) is decided on its
+     eigenvalues instead: the nearer pairing is taken, and it is clear-cut when neither
+     eigenvalue moves over the step by more than ``closeness`` times their distance.
+   - continuation: no two assigned curves meet inside the interval. The eigenvalue
+     change over the step is taken as the secant, ``lambda(a) + t (lambda(b) -
+     lambda(a))``; if the secants of curves ``i`` and ``k`` come closer at an interior
+     ``t`` than ``closeness`` times the nearer of their two end distances (for real
+     frequencies: if their order swaps), the step does not resolve those two branches:
+     the correlation alone would follow the mode *shape* straight across a veering the
+     step straddles (the old tracker's failure). Such a meeting is accepted without
+     refinement only when the two curves are decoupled: a veering of width ``w`` in
+     ``p`` straddled by a step ``h`` leaves a MAC of about ``(2 w / h)^2`` between the
+     swapped partners (two-mode model), so ``h sqrt(cross-MAC)`` (about twice ``w``)
+     bounds the width of any veering hidden there; below ``min_step`` the meeting is a
+     crossing. Exactly decoupled modes, such as a forward and a backward mode of an
+     isotropic rotor, have cross-MACs at round-off level: their crossings cost no
+     refinement and stay crossings.
+
+3. Every interval that is not clear-cut is bisected; all the midpoints of one level are
+   solved together in one ``solve`` batch, and their intervals are tested in turn. The
+   bisection of an interval stops when its half step would be below ``min_step``, at
+   ``max_refinements`` levels, or when its requested interval already holds
+   ``max_inserted`` refinement points (a safety bound on cost). An interval that stops
+   unclear is followed as a crossing when it is at ``min_step``, its correlation is
+   clear-cut and only its branches meet (a crossing narrower than ``min_step``);
+   otherwise it is **unresolved**: it keeps the best assignment and the tracker warns
+   with :class:`bladeshaft.errors.BladeshaftWarning` naming the parameter intervals
+   (never silently). Typical causes: eigenvalues coalescing (the boundary of a flutter
+   or divergence region, where the eigenvectors become parallel and the branches meet
+   in a square-root branch point), a mode passing through zero frequency (the
+   ``Im >= 0`` convention reflects it onto its conjugate), or a degeneracy that
+   persists over a range.
+4. The permutations are composed across the finest level; only the requested points are
+   returned (the refinement points are internal: :attr:`Tracked.inserted` lists them).
+
+Guarantees: within each finest interval the assignment is unambiguous by the
+eigenvectors (or, for indistinguishable shapes, by the eigenvalues) and no two branches
+meet unless they are decoupled, so a tracked curve follows one eigenvalue branch through
+every veering wider than about ``min_step`` (the branch changes character there: whirl
+and mode labels belong to points, not to curves) and through every exact crossing of
+decoupled modes (which stays a crossing). Two sweeps of the same problem with the same
+``min_step`` therefore give the same curves at their shared points, except where a
+veering's width is close to ``min_step`` or where either sweep warns. The common case of
+well-separated modes costs one MAC matrix per interval, computed for all intervals at
+once, and no extra solve.
+
+Defaults: ``mac_min = 0.6``, ``mac_margin = 0.5``, ``closeness = 0.5``,
+``min_step = 1e-6 * max(|p_first|, |p_last|, p_last - p_first)`` (6e-4 rad/s on a 0-600
+rad/s sweep; pass it explicitly to compare sweeps over different ranges),
+``max_refinements = 30`` levels (a 2-point sweep still reaches ``min_step``),
+``max_inserted = 1024`` points per requested interval.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from functools import partial
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from .errors import BladeshaftWarning, ModelError
+from .solve import single_threaded_blas
+
+__all__ = ["Batch", "Tracked", "track", "REPEATED_TOLERANCE", "INDISTINCT"]
+
+REPEATED_TOLERANCE = 1e-7
+"""Relative distance (on the largest ``|lambda|`` of the point) under which two
+eigenvalues count as repeated."""
+
+INDISTINCT = 0.2
+"""Zero-step swap margin ``2 - 2 MAC`` under which two modes' shapes count as the same
+(MAC > 0.9 at one point): such a pair is assigned on its eigenvalues."""
+
+_CHUNK = 256  # intervals per vectorized block (bounds the (m, n, n) temporaries)
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Batch:
+    """Modes at ``k`` parameter values, as returned by a tracker's ``solve`` callback.
+
+    Attributes
+    ----------
+    eigenvalues : (k, n) complex array
+        One eigenvalue per mode (``Im >= 0`` convention of :mod:`bladeshaft.solve`).
+    vectors : (k, n_dof, n) complex array
+        Eigenvectors (displacement part), column ``j`` for eigenvalue ``j``; any
+        normalization.
+    mass : (n_dof, n_dof) or (k, n_dof, n_dof) array
+        Mass matrix weighting the correlation, shared or one per point.
+    """
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    mass: np.ndarray
+
+    def __post_init__(self) -> None:
+        lam = np.array(self.eigenvalues, dtype=complex)
+        vec = np.array(self.vectors, dtype=complex)
+        mass = np.array(self.mass)
+        if lam.ndim != 2:
+            raise ModelError(f"Batch.eigenvalues must be (k, n); got shape {lam.shape}")
+        k, n = lam.shape
+        if vec.ndim != 3 or vec.shape[0] != k or vec.shape[2] != n:
+            raise ModelError(f"Batch.vectors must be ({k}, n_dof, {n}); got shape {vec.shape}")
+        d = vec.shape[1]
+        if mass.shape not in ((d, d), (k, d, d)):
+            raise ModelError(f"Batch.mass must be ({d}, {d}) or ({k}, {d}, {d}); got shape "
+                             f"{mass.shape}")
+        if not (np.all(np.isfinite(lam)) and np.all(np.isfinite(vec))
+                and np.all(np.isfinite(mass))):
+            raise ModelError("Batch eigenvalues, vectors and mass must be finite")
+        for name, value in (("eigenvalues", lam), ("vectors", vec), ("mass", mass)):
+            object.__setattr__(self, name, _readonly(value))
+
+    @property
+    def size(self) -> int:
+        """Number of parameter values ``k``."""
+        return self.eigenvalues.shape[0]
+
+    @property
+    def n_modes(self) -> int:
+        return self.eigenvalues.shape[1]
+
+    @property
+    def n_dof(self) -> int:
+        return self.vectors.shape[1]
+
+    @property
+    def shared_mass(self) -> bool:
+        return self.mass.ndim == 2
+
+
+@dataclass(frozen=True, eq=False)
+class Tracked:
+    """Modes of the requested points in curve order.
+
+    Curve ``j`` is the mode of index ``j`` at the first point (in the solver's order) and
+    its continuation along the parameter.
+
+    Attributes
+    ----------
+    parameters : (K,) array
+        The requested parameter values.
+    permutations : (K, n) int array
+        ``permutations[k, j]`` is the index, in the solver's output at point ``k``, of
+        curve ``j``.
+    eigenvalues : (K, n) complex array
+        Eigenvalue of curve ``j`` at point ``k``.
+    vectors : (K, n_dof, n) complex array
+        Its eigenvector as the solver gave it, except inside repeated-eigenvalue blocks
+        (replaced by the projected neighbour's vectors, unit mass norm).
+    inserted : (R,) array
+        Parameter values of the refinement points (sorted; internal, for diagnostics).
+    smallest_step : float
+        Smallest interval of the finest grid (``inf`` for a single point), a step of
+        ``ln(p)`` for ``spacing="log"``.
+    crossings : tuple of (float, float)
+        Finest intervals in which two curves were followed through a crossing.
+    unresolved : tuple of (float, float)
+        Finest intervals whose assignment stayed ambiguous (a warning was issued).
+    n_solved : int
+        Number of parameter values solved in all (requested + inserted).
+    """
+
+    parameters: np.ndarray
+    permutations: np.ndarray
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    inserted: np.ndarray
+    smallest_step: float
+    crossings: tuple[tuple[float, float], ...] = field(default=())
+    unresolved: tuple[tuple[float, float], ...] = field(default=())
+    n_solved: int = 0
+
+    @property
+    def n_inserted(self) -> int:
+        return int(self.inserted.size)
+
+    @property
+    def n_modes(self) -> int:
+        return int(self.eigenvalues.shape[1])
+
+
+# ------------------------------------------------------------------------- helpers
+def _mass_times(mass: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``M x`` for a real (or complex) mass, shared (d, d) or stacked (k, d, d)."""
+    if np.iscomplexobj(mass):
+        return mass @ x
+    return (mass @ x.real) + 1j * (mass @ x.imag)
+
+
+def _herm(a: np.ndarray) -> np.ndarray:
+    return a.conj().swapaxes(-1, -2)
+
+
+def _repeated_blocks(lam: np.ndarray) -> list[np.ndarray]:
+    """Index groups (size >= 2) of eigenvalues of one point within the tolerance."""
+    scale = max(float(np.max(np.abs(lam), initial=0.0)), 1.0)
+    tol = REPEATED_TOLERANCE * scale
+    done = np.zeros(lam.size, dtype=bool)
+    blocks = []
+    for i in range(lam.size):
+        if done[i]:
+            continue
+        block = np.flatnonzero(np.abs(lam - lam[i]) <= tol)
+        done[block] = True
+        if block.size >= 2:
+            blocks.append(block)
+    return blocks
+
+
+def _candidates(lam: np.ndarray) -> np.ndarray:
+    """(k,) mask of the points that may hold repeated eigenvalues (cheap, vectorized)."""
+    if lam.shape[1] < 2:
+        return np.zeros(lam.shape[0], dtype=bool)
+    tol = (REPEATED_TOLERANCE * np.maximum(np.max(np.abs(lam), axis=1), 1.0))[:, None]
+    # two close eigenvalues are close in both parts, hence neighbours in both sortings
+    return np.logical_and(*(np.any(np.diff(np.sort(part, axis=1), axis=1) <= tol, axis=1)
+                            for part in (lam.imag, lam.real)))
+
+
+def _resolve_blocks(vectors, blocks, guide, mass) -> np.ndarray:
+    """Replace each repeated block by the guide vectors projected onto it (unit M norm)."""
+    out = vectors.copy()
+    for block in blocks:
+        basis = vectors[:, block]
+        mbasis = _mass_times(mass, basis)
+        coeff = np.linalg.solve(_herm(basis) @ mbasis, _herm(mbasis) @ guide)
+        proj = basis @ coeff  # (n_dof, n_guide)
+        weight = np.sum(proj.conj() * _mass_times(mass, proj), axis=0).real
+        new = proj[:, np.argsort(-weight, kind="stable")[: block.size]]
+        norm = np.sqrt(np.sum(new.conj() * _mass_times(mass, new), axis=0).real)
+        out[:, block] = new / np.where(norm > 0, norm, 1.0)
+    return out
+
+
+@dataclass
+class _Options:
+    mac_min: float
+    mac_margin: float
+    closeness: float
+    min_step: float
+
+
+@dataclass
+class _Verdict:
+    sigma: np.ndarray  # (m, n) assignment: index at a -> index at b
+    mac_ok: np.ndarray  # (m,) correlation clear-cut
+    meet: np.ndarray  # (m,) two curves meet inside and could hide a veering
+    crossing: np.ndarray  # (m,) two curves meet, accepted as a crossing (decoupled)
+
+    @staticmethod
+    def concatenate(parts: list[_Verdict]) -> _Verdict:
+        return _Verdict(*(np.concatenate([getattr(v, f) for v in parts])
+                          for f in ("sigma", "mac_ok", "meet", "crossing")))
+
+
+def _assign(w: np.ndarray) -> np.ndarray:
+    """Optimal assignments of a stack of correlation matrices (m, n, n) -> (m, n)."""
+    n = w.shape[1]
+    sigma = np.argmax(w, axis=2)
+    is_perm = np.all(np.sort(sigma, axis=1) == np.arange(n), axis=1)
+    for i in np.flatnonzero(~is_perm):  # rows' maxima collide: solve the assignment
+        rows, cols = linear_sum_assignment(-w[i])
+        sigma[i] = cols[np.argsort(rows)]
+    return sigma
+
+
+def _mac(xa, mxa, xb, mxb, shared: bool = True) -> np.ndarray:
+    """Mass-weighted MAC of a stack of unit-mass-norm vector sets, (m, n, n)."""
+    g = _herm(mxa) @ xb  # = Xa^H M Xb for a shared symmetric mass
+    if not shared:
+        g = 0.5 * (g + _herm(xa) @ mxb)  # symmetric in the two ends' masses
+    return g.real**2 + g.imag**2
+
+
+def _evaluate(la, xa, mxa, lb, xb, mxb, h, opts: _Options, shared: bool = True) -> _Verdict:
+    """Clear-cut test of m intervals at once (module docstring, step 2)."""
+    m, n = la.shape
+    eye = np.eye(n, dtype=bool)
+    p = _mac(xa, mxa, xb, mxb, shared)
+    sigma = _assign(p)
+    ident = np.all(sigma == np.arange(n), axis=1)
+
+    def margins(sig):
+        q = p if np.all(ident) else np.take_along_axis(p, sig[:, None, :], axis=2)
+        d = np.diagonal(q, axis1=1, axis2=2)  # q[i, r, c] = p[i, r, sig[c]]
+        swap = d[:, :, None] + d[:, None, :] - q - q.swapaxes(1, 2)
+        swap[:, eye] = np.inf
+        return q, d, swap
+
+    q, d, swap = margins(sigma)
+    mode_ok = d >= opts.mac_min  # (m, n)
+    mac_ok = np.all(mode_ok, axis=1) & np.all(swap >= opts.mac_margin, axis=(1, 2))
+    hard = np.flatnonzero(~mac_ok)
+    if hard.size:
+        mac_ok[hard] = _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok,
+                                   opts, shared)
+        ident = np.all(sigma == np.arange(n), axis=1)
+        q = margins(sigma)[0]  # sigma may have been corrected on eigenvalues
+    # secants of every pair of assigned curves: d(t) = d0 + t (d1 - d0)
+    lbs = lb if np.all(ident) else np.take_along_axis(lb, sigma, axis=1)
+    d0 = la[:, :, None] - la[:, None, :]
+    d1 = lbs[:, :, None] - lbs[:, None, :]
+    # a secant passing closer than closeness <= 1/sqrt(2) times the nearer end distance
+    # has Re(conj(d0) d1) < 0 (its foot z, ends z - a u, z + b u: |z|^2 < a b): only
+    # those pairs are examined
+    cand = np.triu(np.ones((n, n), dtype=bool), 1)[None]
+    if opts.closeness <= np.sqrt(0.5):
+        cand = cand & ((d0.conj() * d1).real < 0)
+    i, r, c = np.nonzero(cand)
+    meet = np.zeros(m, dtype=bool)
+    crossing = np.zeros(m, dtype=bool)
+    if i.size:
+        e0, e1 = d0[i, r, c], d1[i, r, c]
+        de = e1 - e0
+        den = np.abs(de) ** 2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(den > 0, -(e0.conj() * de).real / den, 0.0)
+        end = np.minimum(np.abs(e0), np.abs(e1))
+        scale = np.maximum(np.max(np.abs(np.concatenate([la, lb], axis=1)), axis=1), 1.0)
+        near = ((t > 0) & (t < 1) & (np.abs(e0 + t * de) < opts.closeness * end)
+                & (end > REPEATED_TOLERANCE * scale[i]))  # repeated: resolved already
+        # bound on the width of a veering hidden in the step
+        width = h[i] * np.sqrt(np.maximum(q[i, r, c], q[i, c, r]))
+        decoupled = width < opts.min_step
+        meet[i[near & ~decoupled]] = True
+        crossing[i[near & decoupled]] = True
+    return _Verdict(sigma=sigma, mac_ok=mac_ok, meet=meet, crossing=crossing)
+
+
+def _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok, opts,
+                shared) -> np.ndarray:
+    """Intervals failing the absolute correlation test: judge every pair against what its
+    vectors can tell at all, and decide vector-indistinct pairs on eigenvalues.
+
+    At a zero step the swap margin of modes ``r, c`` is ``2 - 2 S[r, c]``, ``S`` the MAC
+    between the two modes at the same point (distinct modes of a gyroscopic system
+    correlate). A pair passes when the step keeps ``mac_margin`` of that, or, for pairs
+    whose shapes are nearly the same (``2 - 2 S < INDISTINCT`` at either end, e.g. the
+    two members of a flutter pair), when their eigenvalues decide: the nearer pairing is
+    taken, and neither eigenvalue moves over the step by more than ``closeness`` times
+    their distance. Updates ``sigma`` in place; returns the new ``mac_ok`` of ``hard``.
+    """
+    sa = _mac(xa[hard], mxa[hard], xa[hard], mxa[hard], shared)
+    sb = _mac(xb[hard], mxb[hard], xb[hard], mxb[hard], shared)
+    out = np.zeros(hard.size, dtype=bool)
+    iu = np.triu_indices(la.shape[1], 1)
+    for j, i in enumerate(hard):
+        sig = sigma[i]
+        base = 2.0 - 2.0 * np.maximum(sa[j], sb[j][np.ix_(sig, sig)])
+        indistinct = base < INDISTINCT
+        absolute = swap[i] >= opts.mac_margin
+        ok = absolute | (~indistinct & (swap[i] >= opts.mac_margin * base))
+        good_mode = mode_ok[i].copy()
+        for r, c in zip(*np.nonzero(np.triu(indistinct & ~absolute, 1)), strict=True):
+            a_r, a_c, b_r, b_c = la[i, r], la[i, c], lb[i, sig[r]], lb[i, sig[c]]
+            if abs(a_r - b_c) + abs(a_c - b_r) < abs(a_r - b_r) + abs(a_c - b_c):
+                sig[r], sig[c] = sig[c], sig[r]
+                b_r, b_c = b_c, b_r
+            gap = min(abs(a_r - a_c), abs(b_r - b_c))
+            ok[r, c] = max(abs(b_r - a_r), abs(b_c - a_c)) < opts.closeness * gap
+            good_mode[[r, c]] = True  # the shapes cannot tell, the eigenvalues did
+        out[j] = np.all(good_mode) and np.all(ok[iu])
+    return out
+
+
+class _Points:
+    """Every solved point, in solve order (ids 0, 1, ...): bisection coordinate,
+    eigenvalues, the solver's vectors, their unit-mass-norm copies and ``M x`` of those,
+    in chunks (one per ``solve`` batch), and the repeated-eigenvalue blocks of the few
+    points that have some."""
+
+    def __init__(self):
+        self.chunks: list[dict] = []
+        self.starts: list[int] = []
+        self.size = 0
+        self.blocks: dict[int, list[np.ndarray]] = {}
+
+    def add(self, coords, lam, vec, mass) -> np.ndarray:
+        mx = _mass_times(mass, vec)
+        norm2 = np.sum(vec.real * mx.real + vec.imag * mx.imag, axis=1)  # x^H M x
+        if np.all(np.abs(norm2 - 1.0) <= 1e-12):  # already unit mass norm (solve.py's)
+            xn = vec
+        else:
+            norm = np.sqrt(np.maximum(norm2, 1e-300))[:, None, :]
+            xn, mx = vec / norm, mx / norm
+        ids = self.size + np.arange(coords.size)
+        for i in np.flatnonzero(_candidates(lam)):
+            blocks = _repeated_blocks(lam[i])
+            if blocks:
+                self.blocks[int(ids[i])] = blocks
+        self.chunks.append({"p": coords, "lam": lam, "vec": vec, "xn": xn, "mx": mx,
+                            "mass": mass})
+        self.starts.append(self.size)
+        self.size += coords.size
+        return ids
+
+    def _where(self, i: int) -> tuple[dict, int]:
+        c = int(np.searchsorted(self.starts, i, side="right")) - 1
+        return self.chunks[c], i - self.starts[c]
+
+    def mass(self, i: int) -> np.ndarray:
+        chunk, j = self._where(i)
+        return chunk["mass"] if chunk["mass"].ndim == 2 else chunk["mass"][j]
+
+    def get(self, i: int, key: str) -> np.ndarray:
+        chunk, j = self._where(i)
+        return chunk[key][j]
+
+    def gather(self, ids: np.ndarray, *keys: str) -> list[np.ndarray]:
+        ids = np.asarray(ids, dtype=np.int64)
+        which = np.searchsorted(self.starts, ids, side="right") - 1
+        out = []
+        for key in keys:
+            first = self.chunks[0][key]
+            arr = np.empty((ids.size,) + first.shape[1:], dtype=first.dtype)
+            for c in np.unique(which):
+                sel = which == c
+                arr[sel] = self.chunks[c][key][ids[sel] - self.starts[c]]
+            out.append(arr)
+        return out
+
+    def localize(self, left, right, xa, mxa, xb, mxb):
+        """Inside an interval, a repeated block at one end takes the basis the other end
+        induces on it (projection): the test then does not depend on how the solver, or
+        an earlier neighbour, happened to choose that basis. Returns copies if changed."""
+        if not self.blocks:
+            return xa, mxa, xb, mxb
+        hit = [i for i, (a, b) in enumerate(zip(left.tolist(), right.tolist(), strict=True))
+               if a in self.blocks or b in self.blocks]
+        if not hit:
+            return xa, mxa, xb, mxb
+        xa, mxa, xb, mxb = (np.array(x) for x in (xa, mxa, xb, mxb))
+        for i in hit:
+            a, b = int(left[i]), int(right[i])
+            if b in self.blocks:
+                m = self.mass(b)
+                xb[i] = _resolve_blocks(xb[i], self.blocks[b], xa[i], m)
+                mxb[i] = _mass_times(m, xb[i])
+            else:
+                m = self.mass(a)
+                xa[i] = _resolve_blocks(xa[i], self.blocks[a], xb[i], m)
+                mxa[i] = _mass_times(m, xa[i])
+        return xa, mxa, xb, mxb
+
+
+def _check_batch(batch, k, n, d, what) -> Batch:
+    if not isinstance(batch, Batch):
+        raise ModelError(f"solve must return a bladeshaft.tracking.Batch; got "
+                         f"{type(batch).__name__} ({what})")
+    if batch.size != k or (n is not None and (batch.n_modes, batch.n_dof) != (n, d)):
+        want = f"{k} points" + ("" if n is None else f" of {n} modes and {d} DOFs")
+        raise ModelError(f"solve returned {batch.size} points of {batch.n_modes} modes and "
+                         f"{batch.n_dof} DOFs; expected {want} ({what})")
+    if n is not None and batch.shared_mass != (batch.mass.ndim == 2):
+        raise ModelError(f"solve changed between a shared and a per-point mass ({what})")
+    return batch
+
+
+def _merge(intervals):
+    out = []
+    for a, b in sorted(intervals):
+        if out and a <= out[-1][1]:
+            out[-1] = (out[-1][0], max(b, out[-1][1]))
+        else:
+            out.append((a, b))
+    return out
+
+
+def _chunked(fn, m, *arrays):
+    if m <= _CHUNK:
+        return fn(*arrays)
+    return _Verdict.concatenate([fn(*(a[s] for a in arrays))
+                                 for s in (slice(i, i + _CHUNK) for i in range(0, m, _CHUNK))])
+
+
+# --------------------------------------------------------------------------- track
+def track(
+    solve: Callable[[np.ndarray], Batch],
+    parameters,
+    *,
+    max_refinements: int = 30,
+    max_inserted: int = 1024,
+    min_step: float | None = None,
+    mac_min: float = 0.6,
+    mac_margin: float = 0.5,
+    closeness: float = 0.5,
+    spacing: str = "linear",
+) -> Tracked:
+    """Follow the eigenvalue branches of ``solve`` over ``parameters`` by continuation.
+
+    Parameters
+    ----------
+    solve : callable
+        ``solve(values) -> Batch`` for a 1-D float array of parameter values; called once
+        on ``parameters`` and then once per refinement level on the inserted midpoints.
+    parameters : (K,) array_like
+        Strictly increasing parameter values (e.g. speeds [rad/s]).
+    max_refinements : int
+        Maximum bisection depth of any interval (default 30).
+    max_inserted : int
+        Maximum number of refinement points inside any one requested interval (default
+        1024): a safety bound on the cost where ambiguity is not local.
+    min_step : float, optional
+        No interval is bisected below this step, in the parameter's unit (default
+        ``1e-6 * max(|p_first|, |p_last|, p_last - p_first)``); also the veering width
+        under which two meeting curves count as crossing.
+    mac_min, mac_margin, closeness : float
+        Thresholds of the clear-cut test (module docstring).
+    spacing : {"linear", "log"}
+        ``"log"`` (positive parameters, e.g. a stiffness factor swept over decades):
+        bisect at geometric means; ``min_step`` and :attr:`Tracked.smallest_step` are
+        then steps of ``ln(p)`` (default ``min_step``: ``1e-6 * max(1, ln(p_last /
+        p_first))``).
+
+    Returns
+    -------
+    Tracked
+
+    Warns
+    -----
+    BladeshaftWarning
+        Naming the parameter intervals where the assignment stayed ambiguous at the
+        finest level.
+    """
+    params = np.array(parameters, dtype=float).reshape(-1)
+    if params.size == 0:
+        raise ModelError("parameters must hold at least one value")
+    if not np.all(np.isfinite(params)):
+        raise ModelError("parameters must be finite")
+    if params.size > 1 and np.any(np.diff(params) <= 0):
+        raise ModelError("parameters must be strictly increasing")
+    if int(max_refinements) != max_refinements or max_refinements < 0:
+        raise ModelError(f"max_refinements must be an integer >= 0; got {max_refinements!r}")
+    if int(max_inserted) != max_inserted or max_inserted < 0:
+        raise ModelError(f"max_inserted must be an integer >= 0; got {max_inserted!r}")
+    if spacing == "linear":
+        coords = params
+    elif spacing == "log":
+        if np.any(params <= 0):
+            raise ModelError("spacing 'log' needs parameters > 0")
+        coords = np.log(params)
+    else:
+        raise ModelError(f"spacing must be 'linear' or 'log'; got {spacing!r}")
+    if min_step is None:
+        span = coords[-1] - coords[0]
+        min_step = 1e-6 * (max(abs(params[0]), abs(params[-1]), span) if spacing == "linear"
+                           else max(1.0, span))
+    if not (np.isfinite(min_step) and min_step >= 0):
+        raise ModelError(f"min_step must be finite and >= 0; got {min_step!r}")
+    for name, value in (("mac_min", mac_min), ("mac_margin", mac_margin),
+                        ("closeness", closeness)):
+        if not np.isfinite(value):
+            raise ModelError(f"{name} must be finite; got {value!r}")
+    opts = _Options(float(mac_min), float(mac_margin), float(closeness), float(min_step))
+    to_param = (lambda c: c) if spacing == "linear" else np.exp
+    with single_threaded_blas():
+        out = _track(solve, params, coords, to_param, int(max_refinements),
+                     int(max_inserted), opts)
+    if out.unresolved:
+        spans = _merge(out.unresolved)
+        shown = ", ".join(f"[{a:.6g}, {b:.6g}]" for a, b in spans[:8])
+        more = f" and {len(spans) - 8} more" if len(spans) > 8 else ""
+        unit = "" if spacing == "linear" else " in ln(parameter)"
+        warnings.warn(
+            f"mode tracking: the assignment between neighbouring points stayed ambiguous "
+            f"at the finest refinement (minimum step {opts.min_step:.3g}{unit}, at most "
+            f"{max_refinements} levels, {max_inserted} points per requested interval) in "
+            f"parameter interval(s) {shown}{more}; there the curves follow the best "
+            f"eigenvector correlation (coalescing eigenvalues, a zero-frequency passage or "
+            f"a persistent degeneracy?)",
+            BladeshaftWarning,
+            stacklevel=2,
+        )
+    return out
+
+
+def _track(solve, params, coords, to_param, max_refinements, max_inserted,
+           opts) -> Tracked:
+    """The algorithm of the module docstring; bisects in ``coords`` (``params`` or their
+    logarithms), solves at ``to_param(coords)``."""
+    k_req = params.size
+    batch = _check_batch(solve(params.copy()), k_req, None, None, "the requested points")
+    n, d = batch.n_modes, batch.n_dof
+    lam0 = batch.eigenvalues
+    pts = _Points()
+    pts.add(coords, lam0, batch.vectors, batch.mass)
+
+    accepted: dict[tuple[int, int], np.ndarray] = {}
+    split: dict[tuple[int, int], int] = {}
+    crossings, unresolved = [], []
+    if k_req > 1:
+        c0 = pts.chunks[0]
+        left = np.arange(k_req - 1)
+        right = left + 1
+        pa, pb = coords[:-1], coords[1:]  # interval ends, bisection coordinate
+        evaluate = partial(_evaluate, opts=opts, shared=batch.shared_mass)
+        xa, mxa, xb, mxb = pts.localize(left, right, c0["xn"][:-1], c0["mx"][:-1],
+                                        c0["xn"][1:], c0["mx"][1:])
+        verdict = _chunked(evaluate, k_req - 1, lam0[:-1], xa, mxa, lam0[1:], xb, mxb,
+                           pb - pa)
+        root = np.arange(k_req - 1)  # the requested interval each pending one lies in
+        budget = np.zeros(k_req - 1, dtype=np.int64)  # points inserted per requested one
+        level = 0
+        while True:
+            h = pb - pa
+            ok = verdict.mac_ok & ~verdict.meet
+            finest = 0.5 * h < opts.min_step
+            want = ~ok & ~finest
+            grow = np.bincount(root[want], minlength=k_req - 1)
+            blocked = want & ((level >= max_refinements)
+                              | (budget[root] + grow[root] > max_inserted))
+            refine = want & ~blocked
+            for i in np.flatnonzero(~refine):
+                accepted[(int(left[i]), int(right[i]))] = verdict.sigma[i]
+                if ok[i]:
+                    if verdict.crossing[i]:
+                        crossings.append((pa[i], pb[i]))
+                elif finest[i] and verdict.mac_ok[i]:  # a crossing narrower than min_step
+                    crossings.append((pa[i], pb[i]))
+                else:
+                    unresolved.append((pa[i], pb[i]))
+            idx = np.flatnonzero(refine)
+            if idx.size == 0:
+                break
+            level += 1
+            mids = 0.5 * (pa[idx] + pb[idx])
+            new = _check_batch(solve(to_param(mids)), mids.size, n, d,
+                               f"refinement level {level}")
+            ids = pts.add(mids, new.eigenvalues, new.vectors, new.mass)
+            for i, mid in zip(idx, ids, strict=True):
+                split[(int(left[i]), int(right[i]))] = int(mid)
+            left = np.concatenate([left[idx], ids])
+            right = np.concatenate([ids, right[idx]])
+            budget += np.bincount(root[idx], minlength=k_req - 1)
+            root = np.concatenate([root[idx], root[idx]])
+            pa = np.concatenate([pa[idx], mids])
+            pb = np.concatenate([mids, pb[idx]])
+            la, xa, mxa = pts.gather(left, "lam", "xn", "mx")
+            lb, xb, mxb = pts.gather(right, "lam", "xn", "mx")
+            xa, mxa, xb, mxb = pts.localize(left, right, xa, mxa, xb, mxb)
+            verdict = _chunked(evaluate, left.size,
+                               la, xa, mxa, lb, xb, mxb, pb - pa)
+
+    # the finest grid, in order
+    grid = [0]
+    for k in range(k_req - 1):
+        stack = [(k, k + 1)]
+        while stack:
+            key = stack.pop()
+            mid = split.get(key)
+            if mid is None:
+                grid.append(key[1])
+            else:
+                stack.append((mid, key[1]))  # the right half after the left half
+                stack.append((key[0], mid))
+    # repeated blocks, once and for all along the finest grid: each against its left
+    # neighbour's final vectors (the first point against its right neighbour), and the
+    # assignments of the intervals touching them redone with those bases
+    final: dict[int, np.ndarray] = {}
+    if pts.blocks and len(grid) > 1:
+        for pos, i in enumerate(grid):
+            if i in pts.blocks:
+                g = grid[pos - 1] if pos else grid[1]
+                guide = final[g] if g in final else pts.get(g, "xn")
+                final[i] = _resolve_blocks(pts.get(i, "xn"), pts.blocks[i], guide,
+                                           pts.mass(i))
+        touch = [(a, b) for a, b in zip(grid[:-1], grid[1:], strict=True)
+                 if a in final or b in final]
+        xa = np.array([final[a] if a in final else pts.get(a, "xn") for a, _ in touch])
+        xb = np.array([final[b] if b in final else pts.get(b, "xn") for _, b in touch])
+        mxa = np.array([_mass_times(pts.mass(a), x) for (a, _), x in zip(touch, xa,
+                                                                          strict=True)])
+        mxb = np.array([_mass_times(pts.mass(b), x) for (_, b), x in zip(touch, xb,
+                                                                          strict=True)])
+        sigma = _assign(_mac(xa, mxa, xb, mxb, batch.shared_mass))
+        for key, sig in zip(touch, sigma, strict=True):
+            accepted[key] = sig
+    # compose the permutations along the finest grid
+    p_of = np.concatenate([c["p"] for c in pts.chunks])
+    perms = np.empty((k_req, n), dtype=np.int64)
+    perm = np.arange(n)
+    perms[0] = perm
+    smallest = np.inf
+    for a, b in zip(grid[:-1], grid[1:], strict=True):
+        perm = accepted[(a, b)][perm]
+        smallest = min(smallest, p_of[b] - p_of[a])
+        if b < k_req:
+            perms[b] = perm
+    vec0 = batch.vectors
+    if final:
+        vec0 = vec0.copy()
+        for i, v in final.items():
+            if i < k_req:
+                vec0[i] = v
+
+    eigenvalues = np.take_along_axis(lam0, perms, axis=1)
+    vectors = np.take_along_axis(vec0, perms[:, None, :], axis=2)
+    inserted = np.sort(to_param(p_of[k_req:]))
+
+    def spans(intervals):  # requested ends exactly, inserted ones mapped back
+        exact = dict(zip(coords.tolist(), params.tolist(), strict=True))
+        return tuple((float(exact.get(a, to_param(a))), float(exact.get(b, to_param(b))))
+                     for a, b in intervals)
+
+    return Tracked(
+        parameters=_readonly(params),
+        permutations=_readonly(perms),
+        eigenvalues=_readonly(eigenvalues),
+        vectors=_readonly(vectors),
+        inserted=_readonly(inserted),
+        smallest_step=float(smallest),
+        crossings=spans(crossings),
+        unresolved=spans(unresolved),
+        n_solved=int(pts.size),
+    )
