@@ -1,6 +1,6 @@
 """Mode tracking: curves against the sweep's resolution, old tracker against new.
 
-Run: ``python benchmarks/tracking.py``. Two rotors over 0-600 rad/s:
+Run: ``python -m benchmarks.tracking``. Two rotors over 0-600 rad/s:
 
 - *veering*: the 8-sector lumped truss disk (``lumped.tiny_truss(8, 5)``, spring
   stiffness 2e6 N/m, all 15 ND = 1 pairs, geometric stiffness) on a cantilever tip
@@ -11,26 +11,21 @@ Run: ``python benchmarks/tracking.py``. Two rotors over 0-600 rad/s:
 
 For 41, 101, 401 speeds it prints the number of tracked points (speed x curve) whose
 eigenvalue differs from the 4001-speed sweep's at the same speed, for today's tracker
-(``bladeshaft.sweep.track``) and the new one (``bladeshaft.tracking.track``), the
+(``tests.reference.neighbour_tracker``) and the new one (``bladeshaft.tracking.track``), the
 refinement points the new one inserted, and the times in the same run: tracking alone
 (old: from the solved points; new: from the solved points plus its own refinement
 solves), and the whole sweep (the solves of the requested points included), as new/old
 ratios (best of 3). Then the veering of modes 7 and 8 near 414 rad/s in detail.
 """
 
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
+from tests.reference.neighbour_tracker import track_neighbours as old_track
+from tests.tracking_models import MemoSolver, differing, fan_rotor, veering_rotor
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-
-from tracking_models import MemoSolver, differing, fan_rotor, veering_rotor  # noqa: E402
-
-from bladeshaft.solve import forward_fraction  # noqa: E402
-from bladeshaft.sweep import track as old_track  # noqa: E402
-from bladeshaft.tracking import track  # noqa: E402
+from bladeshaft.solve import forward_fraction
+from bladeshaft.tracking import track
 
 FINE = np.linspace(0.0, 600.0, 4001)
 COARSE = (41, 101, 401)

@@ -16,18 +16,18 @@ import warnings
 
 import numpy as np
 import pytest
-from tracking_models import (
+
+from bladeshaft.errors import BladeshaftWarning, ModelError
+from bladeshaft.model import Rotor
+from bladeshaft.solve import forward_fraction
+from bladeshaft.tracking import Batch, Tracked, track
+from tests.tracking_models import (
     MemoSolver,
     differing,
     fan_rotor,
     old_tracked,
     veering_rotor,
 )
-
-from bladeshaft.errors import BladeshaftWarning, ModelError
-from bladeshaft.model import Rotor
-from bladeshaft.solve import forward_fraction
-from bladeshaft.tracking import Batch, Tracked, track
 
 FINE = np.linspace(0.0, 600.0, 4001)  # 0.15 rad/s
 
@@ -190,7 +190,7 @@ def test_isotropic_crossings_stay_crossings(fan, n):
 
 def test_isotropic_truss_crossings_where_the_anisotropic_one_veers():
     """The disk of the veering tests on an isotropic support: its veerings are crossings."""
-    from tracking_models import anisotropic_shaft, truss_disk
+    from tests.tracking_models import anisotropic_shaft, truss_disk
 
     memo = MemoSolver(Rotor(truss_disk(n_pairs=6), anisotropic_shaft(ratio=1.0)))
     fine = track(memo, FINE[::4])  # 1001 speeds
@@ -273,13 +273,17 @@ def test_exact_crossing_costs_nothing_and_narrow_veering_is_a_crossing():
     assert track(two_mode(0.0), p).n_inserted == 0
 
 
-def test_branch_point_warns_naming_the_interval():
-    with pytest.warns(BladeshaftWarning, match="ambiguous") as record:
+def test_a_branch_point_is_crossed_by_the_fixed_rule_without_a_warning():
+    """Two eigenvalues coalescing (a square-root branch point): no step resolves it, so it
+    is recorded and crossed by the fixed rule, the same way at any resolution."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
         tr = track(two_mode(0.0, coalesce=True), np.array([-1.0, 0.3, 1.0]))
-    assert len(record) == 1
-    (a, b), = tr.unresolved  # one finest interval, at the branch point
+        finer = track(two_mode(0.0, coalesce=True), np.array([-1.0, -0.4, 0.3, 0.7, 1.0]))
+    assert not tr.unresolved
+    (a, b), = tr.branch_points  # one finest interval, at the branch point
     assert a < 0 < b and b - a < 1e-5
-    assert f"[{a:.6g}, {b:.6g}]" in str(record[0].message)
+    np.testing.assert_array_equal(tr.eigenvalues, finer.eigenvalues[[0, 2, 4]])
 
 
 def test_solve_is_called_in_batches_and_once_for_the_requested_points():
@@ -330,3 +334,43 @@ def test_per_point_mass_and_input_errors():
         warnings.simplefilter("error")
         single = track(solve, [1.0])
     assert single.permutations.shape == (1, 2) and single.n_solved == 1
+
+
+def test_a_flutter_onset_is_crossed_the_same_way_at_every_resolution():
+    """At the boundary of a flutter region two eigenvalues coalesce and their shapes become
+    one: no refinement can tell the branches apart, so a fixed rule crosses the branch
+    point. Coarse (121) and fine (1201) stiffness sweeps of the lumped fan without
+    Coriolis at 400 rad/s (flutter below 0.09 EI) then agree at every shared point, with
+    no warning, and the sweep really is unstable there (the case is not trivial)."""
+    from pathlib import Path
+
+    from bladeshaft import Shaft, load_disk_npz, stiffness_sweep
+
+    fan = load_disk_npz(Path(__file__).parents[1] / "examples" / "lumped_fan" / "disk.npz")
+    rotor = Rotor(fan.truncated(4), Shaft.cantilever(5.6e6, 0.889))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        coarse = stiffness_sweep(rotor, np.geomspace(1e-3, 1e3, 121), 400.0, coriolis=False)
+        fine = stiffness_sweep(rotor, np.geomspace(1e-3, 1e3, 1201), 400.0, coriolis=False)
+    assert coarse.unstable.any()
+    lam_c = coarse.growth_rate_1_s + 2j * np.pi * coarse.frequency_hz
+    lam_f = (fine.growth_rate_1_s + 2j * np.pi * fine.frequency_hz)[::10]
+    np.testing.assert_allclose(lam_c, lam_f, rtol=0, atol=1e-9 * np.abs(lam_f).max())
+
+
+def test_an_ambiguity_no_refinement_resolves_warns_naming_the_interval():
+    """Never silent: two distinct modes whose solver basis spins erratically (no shape
+    correlation survives any step, and the shapes are distinct, not coalescing) stay
+    unresolved, with one warning naming the intervals."""
+    def solve(values):
+        theta = np.pi * np.sin(1e9 * np.asarray(values))  # erratic at every scale
+        c, s = np.cos(theta), np.sin(theta)
+        vectors = np.stack([np.stack([c, s], axis=1), np.stack([-s, c], axis=1)], axis=2)
+        lam = np.tile(1j * np.array([1.0, 1.5]), (len(values), 1))
+        return Batch(eigenvalues=lam, vectors=vectors.astype(complex), mass=np.eye(2))
+
+    with pytest.warns(BladeshaftWarning, match="ambiguous") as record:
+        tr = track(solve, np.array([0.0, 1.0]), max_refinements=3)
+    assert len(record) == 1 and tr.unresolved
+    a, b = tr.unresolved[0]
+    assert f"[{a:.6g}, {b:.6g}]" in str(record[0].message)

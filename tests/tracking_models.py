@@ -7,12 +7,13 @@ from pathlib import Path
 
 import numpy as np
 
-from bladeshaft import lumped
+from bladeshaft import truss as lumped
 from bladeshaft.assembly import assemble
 from bladeshaft.io import load_disk_npz
 from bladeshaft.model import BladedDisk, Rotor, Shaft, cantilever_stiffness
 from bladeshaft.solve import natural_modes, single_threaded_blas
 from bladeshaft.tracking import Batch
+from tests.disks import tiny_truss
 
 FAN = Path(__file__).parents[1] / "examples" / "lumped_fan" / "disk.npz"
 
@@ -34,9 +35,9 @@ def modal_solver(rotor: Rotor, **assembly_options):
 @lru_cache(maxsize=4)
 def truss_disk(n_blades: int = 8, n_free: int = 5, spring_stiffness: float = 2.0e6,
                n_pairs: int | None = None) -> BladedDisk:
-    """A lumped cyclic truss (``lumped.tiny_truss``) with all (or ``n_pairs``) of its
+    """A lumped cyclic truss (``tests.disks.tiny_truss``) with all (or ``n_pairs``) of its
     ND = 1 pairs and their geometric stiffness (centrifugal stiffening)."""
-    truss = lumped.tiny_truss(n_blades, n_free, spring_stiffness=spring_stiffness)
+    truss = tiny_truss(n_blades, n_free, spring_stiffness=spring_stiffness)
     data = lumped.hub_fixed_modes(truss, n_pairs or 3 * n_free, method="dense",
                                   geometric_stiffness=True)
     return BladedDisk(**data)
@@ -95,11 +96,11 @@ class MemoSolver:
 
 
 def old_tracked(memo: MemoSolver, speeds) -> np.ndarray:
-    """(K, n) eigenvalues in curve order by today's tracker (``sweep.track``)."""
-    from bladeshaft.sweep import track as old_track
+    """(K, n) eigenvalues in curve order by the previous tracker (the control)."""
+    from tests.reference.neighbour_tracker import track_neighbours
 
     sols = memo.solutions(speeds)
-    perms, _ = old_track(sols, memo.mass)
+    perms, _ = track_neighbours(sols, memo.mass)
     return np.array([s.eigenvalues[p] for s, p in zip(sols, perms, strict=True)])
 
 

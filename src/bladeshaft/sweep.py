@@ -1,13 +1,12 @@
 """Sweeps over speed (Campbell diagram) and shaft stiffness, with mode tracking.
 
 A sweep forms the matrices of every point at once (:class:`~bladeshaft.assembly.
-MatrixPolynomial`), solves the stack (:func:`~bladeshaft.solve.solve_batch`) and tracks the
-modes from one point to the next by eigenvector correlation (the mass-weighted modal
-assurance criterion, optimal one-to-one assignment), never by sorting, so a curve keeps its
-identity through crossings and veerings. Where the eigenvalues at a sweep point are
-repeated (every ND = 1 pair at rest on an isotropic support) the eigenvectors are an
-arbitrary basis of the repeated space; they are replaced by the projections of the
-neighbouring point's vectors on that space first.
+MatrixPolynomial`), solves the stack (:func:`~bladeshaft.solve.solve_batch`) and follows
+each eigenvalue branch by continuation (:mod:`bladeshaft.tracking`): eigenvector
+correlation between neighbours, with adaptive refinement wherever the assignment is not
+clear-cut, so the curves of a sweep equal those of a finer sweep at the shared points. A
+curve keeps its identity through exact crossings and follows its branch through veerings,
+where its whirl may change: whirl belongs to the points of a curve.
 """
 
 from __future__ import annotations
@@ -17,23 +16,19 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from ._validate import as_increasing
 from .assembly import coefficients
 from .errors import ModelError
 from .limits import check_sweep, sweep_seconds
 from .model import BladedDisk, Rotor, Shaft
-from .solve import BatchSolution, forward_fraction, mass_norms2, solve_batch
+from .solve import BatchSolution, forward_fraction, solve_batch
+from .tracking import Batch, track
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["Sweep", "campbell", "stiffness_sweep", "track", "modal_convergence",
-           "ModalConvergence", "REPEATED_TOLERANCE"]
-
-REPEATED_TOLERANCE = 1e-7
-"""Relative distance under which two eigenvalues count as repeated for tracking."""
+__all__ = ["Sweep", "campbell", "stiffness_sweep", "modal_convergence", "ModalConvergence"]
 
 
 def _readonly(*arrays):
@@ -136,83 +131,24 @@ class Sweep:
         return plot.stiffness_diagram(self, **kwargs)
 
 
-def _m_inner(a: np.ndarray, b: np.ndarray, mass: np.ndarray) -> np.ndarray:
-    return a.conj().T @ mass @ b
+def _tracked_sweep(stack_of, parameter, parameter_name, speeds, mass, frame, coordinates,
+                   progress, spacing="linear") -> Sweep:
+    """Solve the requested points as one stack, track by continuation (:mod:`.tracking`).
 
-
-def _mac(a: np.ndarray, b: np.ndarray, mass: np.ndarray) -> np.ndarray:
-    num = np.abs(_m_inner(a, b, mass)) ** 2
-    na = mass_norms2(a, mass)
-    nb = mass_norms2(b, mass)
-    return num / np.outer(na, nb)
-
-
-def _resolve_repeated(sol_vectors, eigenvalues, guide, mass):
-    """Replace each repeated-eigenvalue block by the guide vectors projected onto it."""
-    vectors = sol_vectors.copy()
-    scale = max(float(np.max(np.abs(eigenvalues))), 1.0)
-    n = eigenvalues.size
-    done = np.zeros(n, dtype=bool)
-    for i in range(n):
-        if done[i]:
-            continue
-        block = np.flatnonzero(np.abs(eigenvalues - eigenvalues[i]) <= REPEATED_TOLERANCE * scale)
-        done[block] = True
-        if block.size < 2:
-            continue
-        basis = vectors[:, block]
-        gram = _m_inner(basis, basis, mass)
-        coeff = np.linalg.solve(gram, _m_inner(basis, guide, mass))  # (|block|, n_guide)
-        proj = basis @ coeff
-        weight = mass_norms2(proj, mass)
-        pick = np.argsort(-weight)[: block.size]
-        new = proj[:, pick]
-        norm = np.sqrt(mass_norms2(new, mass))
-        vectors[:, block] = new / norm
-    return vectors
-
-
-def track(eigenvalues: np.ndarray, vectors: np.ndarray, mass: np.ndarray):
-    """Permutations that order each point's modes along continuous curves.
-
-    Parameters
-    ----------
-    eigenvalues : (K, n) complex array
-        One row per sweep point, in sweep order.
-    vectors : (K, n_dof, n) complex array
-        The eigenvectors of each point.
-    mass : (n_dof, n_dof) array
-        Mass matrix used to weight the correlation.
-
-    Returns
-    -------
-    perms : (K, n) int array
-        ``perms[k, j]`` is the index, at point ``k``, of curve ``j``.
-    tracked : (K, n_dof, n) complex array
-        The vectors in curve order, repeated blocks resolved.
+    ``stack_of(values)`` gives the ``(M, C, K)`` stacks at parameter values; the tracker
+    asks for refinement points where the assignment between neighbours is not clear-cut.
     """
-    count = eigenvalues.shape[0]
-    perms = np.empty(eigenvalues.shape, dtype=np.intp)
-    tracked = np.empty_like(vectors)
-    first = vectors[0]
-    if count >= 2:
-        first = _resolve_repeated(first, eigenvalues[0], vectors[1], mass)
-    perms[0] = np.arange(eigenvalues.shape[1])
-    tracked[0] = first
-    for k in range(1, count):
-        guide = tracked[k - 1]
-        current = _resolve_repeated(vectors[k], eigenvalues[k], guide, mass)
-        rows, cols = linear_sum_assignment(-_mac(guide, current, mass))
-        perms[k] = cols[np.argsort(rows)]
-        tracked[k] = current[:, perms[k]]
-    return perms, tracked
+    requested: list[BatchSolution] = []
 
+    def solve(values: np.ndarray) -> Batch:
+        sol = _solve_in_chunks(stack_of(values), progress if not requested else None)
+        if not requested:
+            requested.append(sol)
+        return Batch(sol.eigenvalues, sol.vectors, mass)
 
-def _sweep(sol: BatchSolution, parameter, parameter_name, speeds, mass, frame,
-           coordinates) -> Sweep:
-    perms, tracked = track(sol.eigenvalues, sol.vectors, mass)
-    take = lambda a: np.take_along_axis(a, perms, axis=1)  # noqa: E731
-    lam = take(sol.eigenvalues)
+    tracked = track(solve, parameter, spacing=spacing)
+    perms = tracked.permutations
+    lam = tracked.eigenvalues
     return Sweep(
         parameter=np.array(parameter, dtype=float),
         parameter_name=parameter_name,
@@ -220,9 +156,10 @@ def _sweep(sol: BatchSolution, parameter, parameter_name, speeds, mass, frame,
         frequency_hz=lam.imag / (2 * np.pi),
         growth_rate_1_s=lam.real,
         # from the tracked vectors: in a repeated block they define the whirl
-        forward_fraction=forward_fraction(tracked, mass),
-        growth_rate_tolerance_1_s=take(sol.growth_rate_tolerance_1_s),
-        vectors=tracked,
+        forward_fraction=forward_fraction(tracked.vectors, mass),
+        growth_rate_tolerance_1_s=np.take_along_axis(
+            requested[0].growth_rate_tolerance_1_s, perms, axis=1),
+        vectors=tracked.vectors,
         frame=frame,
         coordinates=coordinates,
     )
@@ -252,8 +189,8 @@ def campbell(
     speeds = as_increasing(speeds_rad_s, name="speeds_rad_s")
     poly = coefficients(rotor, **assembly_options)
     check_sweep(speeds.size, poly.mass.shape[0], name="speeds_rad_s")
-    sol = _solve_in_chunks(poly.batch(speeds), progress)
-    return _sweep(sol, speeds, "speed_rad_s", speeds, poly.mass, poly.frame, poly.coordinates)
+    return _tracked_sweep(poly.batch, speeds, "speed_rad_s", speeds, poly.mass, poly.frame,
+                          poly.coordinates, progress)
 
 
 def _solve_in_chunks(stack, progress) -> BatchSolution:
@@ -300,12 +237,15 @@ def stiffness_sweep(
     m, c, k = (a[0] for a in poly.batch(np.array([speed_rad_s], dtype=float)))
     shaft_k = np.zeros_like(k)
     shaft_k[:4, :4] = rotor.shaft.stiffness
-    stiffness = k + (factors[:, None, None] - 1.0) * shaft_k
-    count = factors.size
-    sol = _solve_in_chunks((np.broadcast_to(m, stiffness.shape),
-                            np.broadcast_to(c, stiffness.shape), stiffness), progress)
-    return _sweep(sol, factors, "stiffness_scale", np.full(count, float(speed_rad_s)), m,
-                  poly.frame, poly.coordinates)
+
+    def stack_of(values):
+        stiffness = k + (np.asarray(values)[:, None, None] - 1.0) * shaft_k
+        return (np.broadcast_to(m, stiffness.shape), np.broadcast_to(c, stiffness.shape),
+                stiffness)
+
+    return _tracked_sweep(stack_of, factors, "stiffness_scale",
+                          np.full(factors.size, float(speed_rad_s)), m, poly.frame,
+                          poly.coordinates, progress, spacing="log")
 
 
 @dataclass(frozen=True, eq=False)

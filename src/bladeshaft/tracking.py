@@ -64,13 +64,16 @@ Algorithm
    ``max_inserted`` refinement points (a safety bound on cost). An interval that stops
    unclear is followed as a crossing when it is at ``min_step``, its correlation is
    clear-cut and only its branches meet (a crossing narrower than ``min_step``);
-   otherwise it is **unresolved**: it keeps the best assignment and the tracker warns
+   otherwise, if every ambiguous mode belongs to a pair of coalescing eigenvalues
+   (indistinct shapes: the boundary of a flutter or divergence region, a square-root
+   branch point that no step resolves), it is a **branch point**, crossed by a fixed rule
+   (lower frequency to lower frequency, equal frequencies by growth rate) so that every
+   resolution gives the same curves; otherwise it is **unresolved**: it keeps the best
+   assignment and the tracker warns
    with :class:`bladeshaft.errors.BladeshaftWarning` naming the parameter intervals
-   (never silently). Typical causes: eigenvalues coalescing (the boundary of a flutter
-   or divergence region, where the eigenvectors become parallel and the branches meet
-   in a square-root branch point), a mode passing through zero frequency (the
-   ``Im >= 0`` convention reflects it onto its conjugate), or a degeneracy that
-   persists over a range.
+   (never silently). Typical causes: a mode passing through zero frequency (the
+   ``Im >= 0`` convention reflects it onto its conjugate), or a degeneracy that persists
+   over a range.
 4. The permutations are composed across the finest level; only the requested points are
    returned (the refinement points are internal: :attr:`Tracked.inserted` lists them).
 
@@ -168,14 +171,17 @@ class Batch:
 
     @property
     def n_modes(self) -> int:
+        """Number of modes per point."""
         return self.eigenvalues.shape[1]
 
     @property
     def n_dof(self) -> int:
+        """Number of coordinates."""
         return self.vectors.shape[1]
 
     @property
     def shared_mass(self) -> bool:
+        """True when one mass matrix serves every point."""
         return self.mass.ndim == 2
 
 
@@ -205,6 +211,9 @@ class Tracked:
         ``ln(p)`` for ``spacing="log"``.
     crossings : tuple of (float, float)
         Finest intervals in which two curves were followed through a crossing.
+    branch_points : tuple of (float, float)
+        Finest intervals holding a coalescence of eigenvalues (the boundary of a flutter
+        or divergence region), crossed by the fixed rule of :func:`_branch_point`.
     unresolved : tuple of (float, float)
         Finest intervals whose assignment stayed ambiguous (a warning was issued).
     n_solved : int
@@ -218,15 +227,18 @@ class Tracked:
     inserted: np.ndarray
     smallest_step: float
     crossings: tuple[tuple[float, float], ...] = field(default=())
+    branch_points: tuple[tuple[float, float], ...] = field(default=())
     unresolved: tuple[tuple[float, float], ...] = field(default=())
     n_solved: int = 0
 
     @property
     def n_inserted(self) -> int:
+        """Number of refinement points solved."""
         return int(self.inserted.size)
 
     @property
     def n_modes(self) -> int:
+        """Number of tracked curves."""
         return int(self.eigenvalues.shape[1])
 
 
@@ -380,8 +392,10 @@ def _evaluate(la, xa, mxa, lb, xb, mxb, h, opts: _Options, shared: bool = True) 
 
 def _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok, opts,
                 shared) -> np.ndarray:
-    """Intervals failing the absolute correlation test: judge every pair against what its
-    vectors can tell at all, and decide vector-indistinct pairs on eigenvalues.
+    """Judge the intervals failing the absolute correlation test pair by pair.
+
+    Every pair is judged against what its vectors can tell at all, and vector-indistinct
+    pairs are decided on eigenvalues.
 
     At a zero step the swap margin of modes ``r, c`` is ``2 - 2 S[r, c]``, ``S`` the MAC
     between the two modes at the same point (distinct modes of a gyroscopic system
@@ -415,10 +429,12 @@ def _hard_cases(hard, la, xa, mxa, lb, xb, mxb, sigma, swap, mode_ok, opts,
 
 
 class _Points:
-    """Every solved point, in solve order (ids 0, 1, ...): bisection coordinate,
-    eigenvalues, the solver's vectors, their unit-mass-norm copies and ``M x`` of those,
-    in chunks (one per ``solve`` batch), and the repeated-eigenvalue blocks of the few
-    points that have some."""
+    """Every solved point, in solve order (ids 0, 1, ...).
+
+    Per point: bisection coordinate, eigenvalues, the solver's vectors, their
+    unit-mass-norm copies and ``M x`` of those, in chunks (one per ``solve`` batch), and
+    the repeated-eigenvalue blocks of the few points that have some.
+    """
 
     def __init__(self):
         self.chunks: list[dict] = []
@@ -471,9 +487,11 @@ class _Points:
         return out
 
     def localize(self, left, right, xa, mxa, xb, mxb):
-        """Inside an interval, a repeated block at one end takes the basis the other end
-        induces on it (projection): the test then does not depend on how the solver, or
-        an earlier neighbour, happened to choose that basis. Returns copies if changed."""
+        """Give a repeated block at one end the basis the other end induces on it.
+
+        The projection makes the test independent of how the solver, or an earlier
+        neighbour, happened to choose that basis. Returns copies if changed.
+        """
         if not self.blocks:
             return xa, mxa, xb, mxb
         hit = [i for i, (a, b) in enumerate(zip(left.tolist(), right.tolist(), strict=True))
@@ -625,10 +643,59 @@ def track(
     return out
 
 
+def _branch_point(pts, key, sigma, opts: _Options, shared: bool) -> np.ndarray | None:
+    """A deterministic assignment across a coalescence of eigenvalues, or ``None``.
+
+    At the boundary of a flutter or divergence region two eigenvalues meet and their
+    eigenvectors become parallel: no step, however fine, tells the two branches apart by
+    their shapes. If every ambiguous mode of the finest interval ``key`` belongs to such
+    an indistinct pair (same-point MAC above ``1 - INDISTINCT / 2``), each pair is
+    assigned by a fixed rule instead, so that every resolution gives the same curves: the
+    member of lower frequency maps to the member of lower frequency, and where the two
+    frequencies are equal (to 1e-9 of the spectrum), the member of lower growth rate to
+    the one of lower growth rate. Returns the assignment, or ``None`` for any other
+    ambiguity (which then stays unresolved, with a warning).
+    """
+    a, b = key
+    la, lb = pts.get(a, "lam"), pts.get(b, "lam")
+    xa, mxa, xb, mxb = (x[None] for x in (pts.get(a, "xn"), pts.get(a, "mx"),
+                                          pts.get(b, "xn"), pts.get(b, "mx")))
+    p = _mac(xa, mxa, xb, mxb, shared)[0]
+    sa = _mac(xa, mxa, xa, mxa, shared)[0]
+    sb = _mac(xb, mxb, xb, mxb, shared)[0]
+    n = la.size
+    d = p[np.arange(n), sigma]
+    q = p[:, sigma]
+    swap = d[:, None] + d[None, :] - q - q.T
+    np.fill_diagonal(swap, np.inf)
+    ambiguous = (d < opts.mac_min) | np.any(swap < opts.mac_margin, axis=1)
+    same = 2.0 - 2.0 * np.maximum(sa, sb[np.ix_(sigma, sigma)]) < INDISTINCT
+    np.fill_diagonal(same, False)
+    if not np.any(ambiguous) or not np.all(np.any(same, axis=1)[ambiguous]):
+        return None
+    scale = max(float(np.max(np.abs(np.concatenate([la, lb])))), 1e-300)
+
+    def order(lam, idx):
+        return sorted(idx, key=lambda j: (round(lam[j].imag / scale, 9), lam[j].real))
+
+    tie = sigma.copy()
+    done = np.zeros(n, dtype=bool)
+    for r in np.flatnonzero(ambiguous):
+        if done[r]:
+            continue
+        group = np.flatnonzero(same[r] | (np.arange(n) == r))
+        done[group] = True
+        for j, k in zip(order(la, group), order(lb, sigma[group]), strict=True):
+            tie[j] = k
+    return tie
+
+
 def _track(solve, params, coords, to_param, max_refinements, max_inserted,
            opts) -> Tracked:
-    """The algorithm of the module docstring; bisects in ``coords`` (``params`` or their
-    logarithms), solves at ``to_param(coords)``."""
+    """Run the algorithm of the module docstring.
+
+    Bisects in ``coords`` (``params`` or their logarithms), solves at ``to_param(coords)``.
+    """
     k_req = params.size
     batch = _check_batch(solve(params.copy()), k_req, None, None, "the requested points")
     n, d = batch.n_modes, batch.n_dof
@@ -638,7 +705,7 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
 
     accepted: dict[tuple[int, int], np.ndarray] = {}
     split: dict[tuple[int, int], int] = {}
-    crossings, unresolved = [], []
+    crossings, unresolved, branch_points = [], [], []
     if k_req > 1:
         c0 = pts.chunks[0]
         left = np.arange(k_req - 1)
@@ -662,12 +729,17 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
                               | (budget[root] + grow[root] > max_inserted))
             refine = want & ~blocked
             for i in np.flatnonzero(~refine):
-                accepted[(int(left[i]), int(right[i]))] = verdict.sigma[i]
+                key = (int(left[i]), int(right[i]))
+                accepted[key] = verdict.sigma[i]
                 if ok[i]:
                     if verdict.crossing[i]:
                         crossings.append((pa[i], pb[i]))
                 elif finest[i] and verdict.mac_ok[i]:  # a crossing narrower than min_step
                     crossings.append((pa[i], pb[i]))
+                elif finest[i] and (tie := _branch_point(pts, key, verdict.sigma[i], opts,
+                                                         batch.shared_mass)) is not None:
+                    accepted[key] = tie
+                    branch_points.append((pa[i], pb[i]))
                 else:
                     unresolved.append((pa[i], pb[i]))
             idx = np.flatnonzero(refine)
@@ -761,6 +833,7 @@ def _track(solve, params, coords, to_param, max_refinements, max_inserted,
         inserted=_readonly(inserted),
         smallest_step=float(smallest),
         crossings=spans(crossings),
+        branch_points=spans(branch_points),
         unresolved=spans(unresolved),
         n_solved=int(pts.size),
     )
