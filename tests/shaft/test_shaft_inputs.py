@@ -41,7 +41,7 @@ def beam(**changes):
     ({"inner_diameter_m": [0.01]}, r"shaft\.inner_diameter_m must have shape 2"),
     ({"youngs_modulus_pa": 0.0}, r"shaft\.youngs_modulus_pa must be > 0"),
     ({"shear_modulus_pa": -1.0}, r"shaft\.shear_modulus_pa must be > 0"),
-    ({"density_kg_m3": 0.0}, r"shaft\.density_kg_m3 must be > 0"),
+    ({"density_kg_m3": -1.0}, r"shaft\.density_kg_m3 must be >= 0"),
     ({"shear_modulus_pa": 60e9}, r"shear_modulus_pa must be >= youngs_modulus_pa / 3"),
     ({"shear": 1}, r"shaft\.shear must be True or False"),
 ])

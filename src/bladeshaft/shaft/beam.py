@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_positive_float, readonly
+from .._validate import as_float, as_positive_float, readonly
 from ..errors import ModelError
 from ._checks import as_flag, as_increasing, as_per_element
 from .elements import ElementMatrices, _element_arrays, poisson_ratio
@@ -45,7 +45,8 @@ class BeamShaft:
     youngs_modulus_pa, shear_modulus_pa : float
         ``E`` and ``G`` [Pa]; Poisson's ratio ``E / (2 G) - 1`` must not exceed 0.5.
     density_kg_m3 : float
-        Density [kg/m^3].
+        Density [kg/m^3]; 0 gives a massless shaft (its coordinates without mass are then
+        condensed statically when it is part of a :class:`bladeshaft.model.Rotor`).
     shear : bool
         Timoshenko elements (default) or Euler-Bernoulli (``False``); rotary inertia and
         the gyroscopic matrix are kept in both.
@@ -91,8 +92,10 @@ class BeamShaft:
             raise ModelError(f"shaft.inner_diameter_m must be smaller than "
                              f"shaft.outer_diameter_m in every element; element {e} has "
                              f"inner {inner[e]:g} m >= outer {outer[e]:g} m")
-        for key in ("youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3"):
+        for key in ("youngs_modulus_pa", "shear_modulus_pa"):
             set_(self, key, as_positive_float(getattr(self, key), name=f"shaft.{key}"))
+        set_(self, "density_kg_m3", as_float(self.density_kg_m3, name="shaft.density_kg_m3",
+                                             nonnegative=True))
         poisson_ratio(self.youngs_modulus_pa, self.shear_modulus_pa)
         set_(self, "shear", as_flag(self.shear, name="shaft.shear"))
         set_(self, "rotary_inertia", as_flag(self.rotary_inertia, name="shaft.rotary_inertia"))
