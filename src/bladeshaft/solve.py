@@ -26,10 +26,25 @@ Round-off of a stable mode can then never read as an instability, and a real ins
 (growth rates far above ``1e-9 |lambda|`` for internal damping or cross-coupled bearings)
 is still flagged.
 
+Rigid-body modes (a free-free or singly supported rotor): ``K`` is singular and the
+companion matrix has defective zero eigenvalues, whose computed values and condition are
+meaningless. Given the rigid-body modes ``N`` (``K N = 0``, ``N^T K = 0``; the assembly
+finds them), the general solver deflates them exactly: the states ``(N, 0)`` span an
+invariant subspace of the companion matrix at eigenvalue 0, and the remaining ``2n - r``
+eigenvalues are those of the companion matrix restricted to its orthogonal complement. The
+``r`` deflated roots are reported as exactly 0 (growth-rate bound 0) with the rigid motions
+as vectors; any other root within its own error bound of zero is set to exactly 0 (it is
+zero to the solve's precision), so a rigid-body mode is never flagged unstable.
+
 Selection policy (explicit): of the ``2n`` eigenvalues, each mode is the member with
-``Im(lambda) > 0`` of a conjugate pair; real eigenvalues (divergence, overdamping) are
-paired off from the largest down, so every solve returns exactly ``n`` modes, and a real
-root reports frequency 0 with its growth rate.
+``Im(lambda) > 0`` of a conjugate pair; real eigenvalues (divergence, overdamping, rigid
+bodies) are paired off from the largest down (deflated zeros before computed ones), so
+every solve returns exactly ``n`` modes, and a real root reports frequency 0 with its growth
+rate.
+
+Damping measures (those of ROSS): ``damping_ratio = -Re(lambda) / |lambda|`` and
+``log_decrement = 2 pi zeta / sqrt(1 - zeta^2) = -2 pi Re(lambda) / Im(lambda)``, NaN where
+a mode does not oscillate (``Im(lambda) = 0``: a real or zero root).
 """
 
 from __future__ import annotations
@@ -38,6 +53,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 from threadpoolctl import threadpool_limits
 
 from ._validate import as_choice
@@ -46,7 +62,7 @@ from .errors import SolverError
 from .symmetry import pair_rotation
 
 __all__ = ["METHODS", "STABILITY_SAFETY", "ModalSolution", "natural_modes", "solve_batch",
-           "forward_fraction", "single_threaded_blas"]
+           "forward_fraction", "single_threaded_blas", "damping_ratio", "log_decrement"]
 
 METHODS = ("auto", "gyroscopic", "general")
 """Eigen solvers of :func:`natural_modes` (module docstring)."""
@@ -84,6 +100,25 @@ def single_threaded_blas():
 def _readonly(*arrays):
     for a in arrays:
         a.setflags(write=False)
+
+
+def damping_ratio(eigenvalues: np.ndarray) -> np.ndarray:
+    """``-Re(lambda) / |lambda|`` [-] (module docstring); NaN where ``Im(lambda) = 0``."""
+    lam = np.asarray(eigenvalues)
+    size = np.abs(lam)
+    oscillates = lam.imag != 0
+    out = np.full(lam.shape, np.nan)
+    np.divide(-lam.real, size, out=out, where=oscillates)
+    return out
+
+
+def log_decrement(eigenvalues: np.ndarray) -> np.ndarray:
+    """``-2 pi Re(lambda) / Im(lambda)`` [-] (ROSS's ``2 pi zeta / sqrt(1 - zeta^2)``); NaN
+    where ``Im(lambda) = 0``."""
+    lam = np.asarray(eigenvalues)
+    out = np.full(lam.shape, np.nan)
+    np.divide(-2.0 * np.pi * lam.real, lam.imag, out=out, where=lam.imag != 0)
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,6 +165,16 @@ class ModalSolution:
     def growth_rate_1_s(self) -> np.ndarray:
         """``Re(lambda)`` [1/s]; positive beyond its tolerance means unstable."""
         return self.eigenvalues.real
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """``-Re(lambda) / |lambda|`` [-], NaN for a non-oscillating root."""
+        return damping_ratio(self.eigenvalues)
+
+    @property
+    def log_decrement(self) -> np.ndarray:
+        """``-2 pi Re(lambda) / Im(lambda)`` [-], NaN for a non-oscillating root."""
+        return log_decrement(self.eigenvalues)
 
     @property
     def whirl(self) -> np.ndarray:
@@ -204,8 +249,8 @@ def _conservative_gyroscopic(c: np.ndarray, k: np.ndarray) -> np.ndarray:
 
     ok = (rel_asym(c, 1.0) <= 1e-12) & (rel_asym(k, -1.0) <= 1e-12)
     for i in np.flatnonzero(ok):
-        try:
-            np.linalg.cholesky(k[i])
+        try:  # the very matrix _gyroscopic factors
+            np.linalg.cholesky(0.5 * (k[i] + k[i].T))
         except np.linalg.LinAlgError:
             ok[i] = False
     return ok
@@ -217,30 +262,81 @@ def _select(eigenvalues: np.ndarray, n: int) -> np.ndarray:
     is_real = np.abs(eigenvalues.imag) <= 1e-10 * scale
     upper = np.flatnonzero(~is_real & (eigenvalues.imag > 0))
     real = np.flatnonzero(is_real)
-    real = real[np.argsort(-eigenvalues[real].real)]
+    real = real[np.argsort(-eigenvalues[real].real, kind="stable")]
     chosen = np.concatenate([upper, real[: n - upper.size]])
     return chosen[np.argsort(eigenvalues[chosen].imag, kind="stable")]
 
 
-def _general(m, c, k):
-    """Companion solve of unit-mass-diagonal stacks; eigenvalues, vectors, error bounds."""
+def _eig_with_condition(a: np.ndarray):
+    """Eigenvalues, right eigenvectors and eigenvalue condition numbers of a stack.
+
+    ``kappa_i = ||x_i|| ||y_i|| / |y_i^H x_i|`` with the left eigenvectors taken from the
+    inverse of the eigenvector matrix; where that matrix is singular (a defective
+    eigenvalue) LAPACK's own left eigenvectors are used, and a defective eigenvalue gets
+    ``kappa = inf``.
+    """
+    mu, v = np.linalg.eig(a)
+    kappa = np.empty(mu.shape)
+    try:
+        kappa[:] = np.linalg.norm(v, axis=-2) * np.linalg.norm(np.linalg.inv(v), axis=-1)
+    except np.linalg.LinAlgError:
+        for i in range(a.shape[0]):
+            try:
+                kappa[i] = np.linalg.norm(v[i], axis=0) * np.linalg.norm(np.linalg.inv(v[i]),
+                                                                          axis=1)
+            except np.linalg.LinAlgError:
+                mu[i], left, v[i] = scipy.linalg.eig(a[i], left=True, right=True)
+                overlap = np.abs(np.sum(left.conj() * v[i], axis=0))
+                with np.errstate(divide="ignore"):
+                    kappa[i] = (np.linalg.norm(left, axis=0) * np.linalg.norm(v[i], axis=0)
+                                / overlap)
+    return mu, v, kappa
+
+
+def _general(m, c, k, rigid=None):
+    """Companion solve of unit-mass-diagonal stacks; eigenvalues, vectors, error bounds.
+
+    ``rigid`` (count, n, r): rigid-body modes to deflate (module docstring), or ``None``.
+    """
     n = m.shape[-1]
+    count = m.shape[0]
     low = _cholesky(m, "mass")
     low_inv = _inv(low)
     t = lambda a: low_inv @ a @ np.swapaxes(low_inv, -1, -2)  # noqa: E731
     kt, ct = t(k), t(c)
-    gamma = np.sqrt(np.maximum(np.linalg.norm(kt, axis=(-2, -1)), 1e-300))[:, None, None]
-    count = m.shape[0]
-    a = np.zeros((count, 2 * n, 2 * n))
-    a[:, :n, n:] = np.eye(n)
-    a[:, n:, :n] = -kt / gamma**2
-    a[:, n:, n:] = -ct / gamma
-    mu, v = np.linalg.eig(a)
-    kappa = np.linalg.norm(v, axis=-2) * np.linalg.norm(_inv(v), axis=-1)
-    bound = (STABILITY_SAFETY * 2 * n * _EPS * np.linalg.norm(a, axis=(-2, -1))[:, None]
+    knorm = np.linalg.norm(kt, axis=(-2, -1))
+    cnorm = np.linalg.norm(ct, axis=(-2, -1))
+    gamma = np.where(knorm > 0, np.sqrt(knorm), np.where(cnorm > 0, cnorm, 1.0))
+    gamma = gamma[:, None, None]
+    r = 0 if rigid is None else rigid.shape[-1]
+    size = 2 * n - r
+    a = np.zeros((count, size, size))
+    if r:
+        # states (x~, x~' / gamma) with x~ = L^T x; the rigid states (N~, 0) are deflated
+        q = np.linalg.qr(np.swapaxes(low, -1, -2) @ rigid, mode="complete")[0]
+        qn, qp = q[..., :r], q[..., r:]
+        a[:, :n - r, n - r:] = np.swapaxes(qp, -1, -2)
+        a[:, n - r:, :n - r] = -(kt @ qp) / gamma**2
+    else:
+        a[:, :n, n:] = np.eye(n)
+        a[:, n:, :n] = -kt / gamma**2
+    a[:, size - n:, size - n:] = -ct / gamma
+    mu, v, kappa = _eig_with_condition(a)
+    bound = (STABILITY_SAFETY * size * _EPS * np.linalg.norm(a, axis=(-2, -1))[:, None]
              * kappa * gamma[:, :, 0])
     lam = mu * gamma[:, :, 0]
-    x = np.swapaxes(low_inv, -1, -2) @ v[:, :n, :]
+    if r:
+        # displacement of the full state: x~ = Q_perp w_pos + Q_N (Q_N^T w_vel) / mu
+        safe = np.where(mu == 0, 1.0, mu)[:, None, :]
+        xt = qp @ v[:, :n - r, :] + qn @ (np.swapaxes(qn, -1, -2) @ v[:, n - r:, :]) / safe
+        lam = np.concatenate([np.zeros((count, r)), lam], axis=1)
+        bound = np.concatenate([np.zeros((count, r)), bound], axis=1)
+        xt = np.concatenate([qn.astype(complex), xt], axis=2)
+    else:
+        xt = v[:, :n, :]
+    zero = np.isfinite(bound) & (np.abs(lam) <= bound)  # zero to the solve's precision
+    lam = np.where(zero, 0.0, lam)
+    x = np.swapaxes(low_inv, -1, -2) @ xt
     chosen = np.empty((count, n), dtype=np.intp)
     for i in range(count):
         chosen[i] = _select(lam[i], n)
@@ -267,12 +363,17 @@ def _gyroscopic(m, g, k):
 
 
 def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
-                method: str = "auto") -> BatchSolution:
+                method: str = "auto", rigid_body_modes: np.ndarray | None = None,
+                ) -> BatchSolution:
     """Natural modes of a stack of quadratic eigenproblems, ``(K, n, n)`` each.
 
     The solver of each point follows ``method`` (module docstring); coordinates are first
     scaled to a unit mass diagonal and BLAS runs on one thread. A few LAPACK calls on the
     whole stack, no Python loop per point except the selection of real roots.
+
+    ``rigid_body_modes`` (n, r), optional: rigid-body modes common to every point
+    (``K N = 0`` and ``N^T K = 0``), deflated exactly by the general solver (module
+    docstring); with them no point takes the gyroscopic solver.
     """
     as_choice(method, name="method", choices=METHODS)
     mass, damping, stiffness = (np.asarray(a, dtype=float) for a in (mass, damping, stiffness))
@@ -284,18 +385,26 @@ def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
     d = 1.0 / np.sqrt(diag)
     scale = lambda a: d[:, :, None] * a * d[:, None, :]  # noqa: E731
     m, c, k = scale(mass), scale(damping), scale(stiffness)
+    rigid = None
+    if rigid_body_modes is not None and np.shape(rigid_body_modes)[-1] > 0:
+        rigid = np.asarray(rigid_body_modes, dtype=float)[None] / d[:, :, None]
     lam = np.empty((count, n), dtype=complex)
     x = np.empty((count, n, n), dtype=complex)
     tol = np.empty((count, n))
     with single_threaded_blas():
-        hermitian = (_conservative_gyroscopic(c, k) if method != "general"
+        hermitian = (_conservative_gyroscopic(c, k) if method != "general" and rigid is None
                      else np.zeros(count, dtype=bool))
         if method == "gyroscopic" and not np.all(hermitian):
             raise SolverError("method 'gyroscopic' needs a skew damping matrix and a "
                               "symmetric positive definite stiffness")
-        for mask, solver in ((hermitian, _gyroscopic), (~hermitian, _general)):
-            if np.any(mask):
-                lam[mask], x[mask], tol[mask] = solver(m[mask], c[mask], k[mask])
+        if np.any(hermitian):
+            lam[hermitian], x[hermitian], tol[hermitian] = _gyroscopic(
+                m[hermitian], c[hermitian], k[hermitian])
+        general = ~hermitian
+        if np.any(general):
+            lam[general], x[general], tol[general] = _general(
+                m[general], c[general], k[general],
+                None if rigid is None else rigid[general])
     x = d[:, :, None] * x  # back to physical coordinates
     norm = np.sqrt(mass_norms2(x, mass))
     x = x / np.where(norm > 0, norm, 1.0)[:, None, :]
@@ -323,7 +432,7 @@ def natural_modes(matrices: Matrices, *, method: str = "auto") -> ModalSolution:
         of a system that is not conservative gyroscopic.
     """
     sol = solve_batch(matrices.mass[None], matrices.damping[None], matrices.stiffness[None],
-                      method=method)
+                      method=method, rigid_body_modes=matrices.rigid_body_modes)
     return ModalSolution(
         eigenvalues=sol.eigenvalues[0],
         vectors=sol.vectors[0],
