@@ -1,8 +1,11 @@
-"""Where excitation meets a natural frequency: engine-order crossings, interference margins.
+"""Where excitation meets a natural frequency: engine-order crossings, critical speeds,
+interference margins.
 
 :func:`resonances` reads the crossings of the tracked curves of a Campbell sweep with the
-engine-order lines ``k Omega``; :func:`interference_margins` the frequency margin of the
-nearest mode to each engine order on the interference (ZZENF) diagram.
+engine-order lines ``k Omega``; :func:`critical_speeds` those with the synchronous line
+``1 Omega`` in the fixed frame (forward and backward), with their damping;
+:func:`interference_margins` the frequency margin of the nearest mode to each engine order
+on the interference (ZZENF) diagram.
 """
 
 from __future__ import annotations
@@ -16,7 +19,8 @@ from .errors import ModelError
 from .sweep import Sweep
 from .symmetry import engine_order_nodal_diameter
 
-__all__ = ["Resonance", "resonances", "InterferenceMargin", "interference_margins"]
+__all__ = ["Resonance", "resonances", "CriticalSpeed", "critical_speeds", "InterferenceMargin",
+           "interference_margins"]
 
 
 @dataclass(frozen=True)
@@ -71,6 +75,57 @@ def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
                                  frequency_hz=float(k * speed / (2 * np.pi)),
                                  whirl=str(whirl[i if t < 0.5 else i + 1, mode])))
     return sorted(out, key=lambda r: (r.speed_rad_s, r.order))
+
+
+@dataclass(frozen=True)
+class CriticalSpeed:
+    """A crossing of a tracked mode with the synchronous line ``Omega`` (fixed frame).
+
+    Attributes
+    ----------
+    mode : int
+        Tracked curve number (1-based).
+    speed_rad_s, frequency_hz : float
+        Critical speed and the frequency there (``speed / 2 pi``), interpolated linearly
+        between the bracketing sweep points.
+    speed_rpm : float
+    whirl : str
+        ``"forward"`` or ``"backward"`` at the nearer sweep point.
+    damping_ratio, log_decrement : float
+        Of the mode, interpolated linearly to the crossing (NaN if undefined).
+    """
+
+    mode: int
+    speed_rad_s: float
+    speed_rpm: float
+    frequency_hz: float
+    whirl: str
+    damping_ratio: float
+    log_decrement: float
+
+
+def critical_speeds(sweep: Sweep) -> list[CriticalSpeed]:
+    """Forward and backward critical speeds: crossings of the curves with ``1 Omega``.
+
+    A fixed-frame speed sweep only (in the rotating frame the synchronous line means
+    something else). Found like :func:`resonances` (order 1), sorted by speed.
+    """
+    if sweep.frame != "fixed":
+        raise ModelError("critical speeds need a fixed-frame speed sweep")
+    speeds = sweep.speed_rad_s
+    zeta, logdec = sweep.damping_ratio, sweep.log_decrement
+    out = []
+    for r in resonances(sweep, [1]):
+        j = r.mode - 1
+        i = int(np.searchsorted(speeds, r.speed_rad_s, side="right") - 1)
+        i = min(max(i, 0), speeds.size - 2)
+        t = (r.speed_rad_s - speeds[i]) / (speeds[i + 1] - speeds[i])
+        z, d = ((1 - t) * a[i, j] + t * a[i + 1, j] for a in (zeta, logdec))
+        out.append(CriticalSpeed(mode=r.mode, speed_rad_s=r.speed_rad_s,
+                                 speed_rpm=r.speed_rad_s * 30.0 / np.pi,
+                                 frequency_hz=r.frequency_hz, whirl=r.whirl,
+                                 damping_ratio=float(z), log_decrement=float(d)))
+    return out
 
 
 @dataclass(frozen=True)

@@ -17,19 +17,29 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
+import scipy.linalg
 from scipy.optimize import linear_sum_assignment
 
 from ._validate import as_array
 from .assembly import coefficients
 from .errors import ModelError
 from .model import BladedDisk, Rotor, Shaft
-from .solve import BatchSolution, forward_fraction, mass_norms2, solve_batch
+from .shaft import Bearing
+from .solve import (
+    BatchSolution,
+    damping_ratio,
+    forward_fraction,
+    log_decrement,
+    mass_norms2,
+    single_threaded_blas,
+    solve_batch,
+)
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
 __all__ = ["Sweep", "campbell", "stiffness_sweep", "track", "modal_convergence",
-           "ModalConvergence", "REPEATED_TOLERANCE"]
+           "ModalConvergence", "REPEATED_TOLERANCE", "CriticalSpeedMap", "critical_speed_map"]
 
 REPEATED_TOLERANCE = 1e-7
 """Relative distance under which two eigenvalues count as repeated for tracking."""
@@ -93,8 +103,44 @@ class Sweep:
         return self.growth_rate_1_s > self.growth_rate_tolerance_1_s
 
     @property
+    def damping_ratio(self) -> np.ndarray:
+        """(K, n) ``-Re(lambda) / |lambda|`` [-], NaN where a mode does not oscillate."""
+        return damping_ratio(self.growth_rate_1_s + 2j * np.pi * self.frequency_hz)
+
+    @property
+    def log_decrement(self) -> np.ndarray:
+        """(K, n) ``-2 pi Re(lambda) / Im(lambda)`` [-] (ROSS's definition), NaN where a mode
+        does not oscillate."""
+        return log_decrement(self.growth_rate_1_s + 2j * np.pi * self.frequency_hz)
+
+    @property
     def n_modes(self) -> int:
         return self.frequency_hz.shape[1]
+
+    def lowest(self, n_modes: int | None) -> Sweep:
+        """The sweep with only the lowest ``n_modes`` modes of each point (``None``: all).
+
+        A curve's points outside the lowest ``n_modes`` at their sweep point become NaN
+        (frequency, growth rate, tolerance, forward fraction); curves never among them are
+        dropped. Tracking is unchanged: the curves are those of the whole sweep.
+        """
+        if n_modes is None or n_modes >= self.n_modes:
+            return self
+        rank = np.argsort(np.argsort(self.frequency_hz, axis=1, kind="stable"), axis=1)
+        inside = rank < n_modes
+        cols = np.flatnonzero(inside.any(axis=0))
+        inside = inside[:, cols]
+
+        def keep(a):
+            return np.where(inside, a[:, cols], np.nan)
+
+        return replace(self, parameter=self.parameter.copy(),
+                       speed_rad_s=self.speed_rad_s.copy(),
+                       frequency_hz=keep(self.frequency_hz),
+                       growth_rate_1_s=keep(self.growth_rate_1_s),
+                       forward_fraction=keep(self.forward_fraction),
+                       growth_rate_tolerance_1_s=keep(self.growth_rate_tolerance_1_s),
+                       vectors=self.vectors[:, :, cols].copy())
 
     def ascending(self) -> np.ndarray:
         """(K, n) curve indexes sorted by ascending frequency at each sweep point."""
@@ -255,7 +301,7 @@ def campbell(
     """
     speeds = _increasing(speeds_rad_s, "speeds_rad_s")
     poly = coefficients(rotor, **assembly_options)
-    sol = solve_batch(*poly.batch(speeds))
+    sol = solve_batch(*poly.batch(speeds), rigid_body_modes=poly.rigid_body_modes)
     if progress is not None:
         progress(speeds.size, speeds.size)
     return _sweep(sol, speeds, "speed_rad_s", speeds, poly.mass, poly.frame, poly.coordinates)
@@ -271,8 +317,13 @@ def stiffness_sweep(
 ) -> Sweep:
     """Tracked natural modes over a factor on the shaft stiffness, at one speed.
 
-    For a cantilever shaft the factor multiplies ``EI`` (paper Figs. 5-12).
+    For a cantilever shaft the factor multiplies ``EI`` (paper Figs. 5-12). Single-station
+    form only: a whole rotor has :func:`critical_speed_map` against bearing stiffness.
     """
+    if not rotor.is_single_station:
+        raise ModelError("a stiffness sweep scales the 4x4 support of the single-station "
+                         "form; for a whole rotor use critical_speed_map (critical speeds "
+                         "against bearing stiffness)")
     if rotor.shaft.is_rigid:
         raise ModelError("a stiffness sweep needs a flexible shaft (kind 'cantilever' or "
                          "'matrix')")
@@ -286,7 +337,7 @@ def stiffness_sweep(
     stiffness = k + (factors[:, None, None] - 1.0) * shaft_k
     count = factors.size
     sol = solve_batch(np.broadcast_to(m, stiffness.shape), np.broadcast_to(c, stiffness.shape),
-                      stiffness)
+                      stiffness, rigid_body_modes=poly.rigid_body_modes)
     if progress is not None:
         progress(count, count)
     return _sweep(sol, factors, "stiffness_scale", np.full(count, float(speed_rad_s)), m,
@@ -331,3 +382,99 @@ def modal_convergence(disk: BladedDisk, speed_rad_s: float, *, stiffening_source
         out[n - 1, : 2 * n] = np.sort(sw.frequency_hz[0])
     return ModalConvergence(speed_rad_s=float(speed_rad_s), frequency_hz=out,
                             stiffening_source=stiffening_source)
+
+
+@dataclass(frozen=True, eq=False)
+class CriticalSpeedMap:
+    """Undamped synchronous critical speeds against a common bearing stiffness.
+
+    Every bearing that is not a clamp is replaced by an isotropic, undamped one of stiffness
+    ``k`` (``kxx = kyy = k``, no cross terms), every damping term is dropped, and the
+    critical speeds are the spin speeds ``Omega`` at which a mode whirls at ``Omega``:
+    ``(K0 - Omega^2 (M - K2 - i C1)) x = 0`` with the fixed-frame coefficients of
+    :mod:`bladeshaft.assembly`, a linear eigenproblem in ``Omega^2`` (gyroscopic and
+    disk terms at the critical speed included).
+
+    Attributes
+    ----------
+    stiffness_n_m : (S,) array
+        The common bearing stiffness [N/m].
+    forward_rad_s, backward_rad_s : (S, m) arrays
+        Forward / backward synchronous critical speeds [rad/s] at each stiffness,
+        ascending, NaN-padded; only those up to ``max_speed_rad_s``.
+    max_speed_rad_s : float
+    bearings : tuple of Bearing
+        The rotor's own bearings (for the overlay of their actual stiffness).
+    """
+
+    stiffness_n_m: np.ndarray
+    forward_rad_s: np.ndarray
+    backward_rad_s: np.ndarray
+    max_speed_rad_s: float
+    bearings: tuple[Bearing, ...]
+
+    def __post_init__(self) -> None:
+        _readonly(self.stiffness_n_m, self.forward_rad_s, self.backward_rad_s)
+
+    def plot(self, **kwargs) -> Axes:
+        """Draw the map: :func:`bladeshaft.plot.critical_speed_map_diagram`."""
+        from . import plot
+
+        return plot.critical_speed_map_diagram(self, **kwargs)
+
+
+def critical_speed_map(rotor: Rotor, stiffness_n_m: Sequence[float], max_speed_rad_s: float,
+                       **assembly_options) -> CriticalSpeedMap:
+    """Undamped critical speeds of a whole rotor against a common bearing stiffness.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        A whole rotor with at least one bearing that is not a clamp.
+    stiffness_n_m : sequence of float
+        Increasing, positive common bearing stiffnesses [N/m].
+    max_speed_rad_s : float
+        Critical speeds above it are left out.
+    **assembly_options
+        ``coriolis``, ``centrifugal_stiffening``, ``stiffening_source`` (fixed frame).
+
+    See :class:`CriticalSpeedMap` for the definition.
+    """
+    if rotor.is_single_station or not [b for b in rotor.bearings if not b.clamped]:
+        raise ModelError("a critical speed map needs a whole rotor with at least one bearing "
+                         "that is not a clamp")
+    ks = _increasing(stiffness_n_m, "stiffness_n_m")
+    if np.any(ks <= 0):
+        raise ModelError("stiffness_n_m values must be > 0")
+    top = float(max_speed_rad_s)
+    if assembly_options.get("frame", "fixed") != "fixed":
+        raise ModelError("a critical speed map is computed in the fixed frame")
+    assembly_options = {k: v for k, v in assembly_options.items() if k != "frame"}
+    forward, backward = [], []
+    with single_threaded_blas():
+        for k in ks:
+            bearings = [b if b.clamped else Bearing(b.station, kxx=float(k), kyy=float(k))
+                        for b in rotor.bearings]
+            poly = coefficients(rotor.with_bearings(bearings), **assembly_options)
+            m, (_, c1), (k0, _, k2) = poly.mass, poly.damping, poly.stiffness
+            w2, vec = scipy.linalg.eig(k0, m - k2 - 1j * c1)
+            finite = np.isfinite(w2)
+            w2, vec = w2[finite], vec[:, finite]
+            scale = max(float(np.max(np.abs(w2), initial=0.0)), 1e-300)
+            real = (np.abs(w2.imag) <= 1e-8 * np.abs(w2.real)) & (w2.real > 1e-12 * scale)
+            speed = np.sqrt(w2.real[real])
+            fw = forward_fraction(vec[:, real], m) >= 0.5
+            below = speed <= top
+            forward.append(np.sort(speed[below & fw]))
+            backward.append(np.sort(speed[below & ~fw]))
+
+    def pad(rows):
+        width = max((r.size for r in rows), default=0)
+        out = np.full((len(rows), width), np.nan)
+        for i, r in enumerate(rows):
+            out[i, :r.size] = r
+        return out
+
+    return CriticalSpeedMap(stiffness_n_m=ks.copy(), forward_rad_s=pad(forward),
+                            backward_rad_s=pad(backward), max_speed_rad_s=top,
+                            bearings=tuple(rotor.bearings))
