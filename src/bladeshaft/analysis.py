@@ -4,14 +4,23 @@
 
     campbell_step        Sweep                 coupled modes over speed
     uncoupled_step       UncoupledSweeps       flexible disk on a rigid shaft, rigid disk
-                                               on the flexible shaft (paper Fig. 14)
+                                               on the flexible shaft (paper Fig. 14); for a
+                                               whole rotor each bladed disk hub-clamped, and
+                                               the rotor with every disk rigid
     resonances           list of Resonance     engine-order crossings
+    critical_speeds      list of CriticalSpeed forward/backward crossings of 1x (fixed frame)
+    critical_map_step    CriticalSpeedMap      whole rotors: undamped critical speeds
+                                               against a common bearing stiffness
+    shapes_step          ShaftLineShape, ...   whole rotors: shaft lines of the modes at the
+                                               critical speeds
     stiffness_step       StiffnessCase, ...    frequencies against shaft stiffness (Figs. 5-12)
     convergence_step     ModalConvergence, ... rotating frequencies against pairs (Fig. 4)
     strip_step           StripConvergence      ... against strip breakdowns (Fig. 3)
     interference_step    InterferenceDiagram   every nodal diameter (ZZENF), and margins
 
 and returns an :class:`AnalysisResult`; :func:`analyze` writes it to a folder:
+(with ``[analysis] n_modes`` the results and figures hold the lowest ``n_modes`` modes of
+each speed, :meth:`Sweep.lowest`, and the resonances and critical speeds are theirs)
 :mod:`bladeshaft.io.results` serializes it, :mod:`bladeshaft.plot` draws it. This is the
 application layer; the physics core knows nothing of it.
 """
@@ -28,8 +37,24 @@ import numpy as np
 
 from .errors import ModelError
 from .model import Rotor
-from .resonance import InterferenceMargin, Resonance, interference_margins, resonances
-from .sweep import ModalConvergence, Sweep, campbell, modal_convergence, stiffness_sweep
+from .resonance import (
+    CriticalSpeed,
+    InterferenceMargin,
+    Resonance,
+    critical_speeds,
+    interference_margins,
+    resonances,
+)
+from .shapes import ShaftLineShape, shaft_line_shapes
+from .sweep import (
+    CriticalSpeedMap,
+    ModalConvergence,
+    Sweep,
+    campbell,
+    critical_speed_map,
+    modal_convergence,
+    stiffness_sweep,
+)
 
 __all__ = ["AnalysisResult", "StiffnessCase", "StripConvergence", "UncoupledSweeps", "analyze",
            "run"]
@@ -38,27 +63,48 @@ Log = Callable[[str], None]
 
 FLEXIBLE_DISK = "flexible disk, rigid shaft"
 RIGID_DISK = "rigid disk, flexible shaft"
+RIGID_DISKS = "rigid disks, flexible shaft"
+
+MAP_POINTS = 41
+"""Bearing stiffnesses of the main job's critical speed map: 41, log-spaced over four
+decades centred on the geometric mean of the bearings' own ``kxx``, ``kyy``."""
+
+MAX_SHAPES = 4
+"""Shaft-line shapes drawn by the main job: the modes at the first four critical speeds."""
+
+
+def flexible_disk_name(index: int, station: int) -> str:
+    """Name of bladed disk ``index`` alone, hub clamped, in ``results.json``."""
+    return f"flexible disk {index} (station {station}), rigid shaft"
 
 
 @dataclass(frozen=True, eq=False)
 class UncoupledSweeps:
-    """The two uncoupled systems the paper compares with (either may be absent).
+    """The uncoupled systems the paper compares with (any may be absent).
 
     Attributes
     ----------
     flexible_disk : Sweep or None
         The flexible disk on a rigid shaft (hub clamped), fixed frame.
     rigid_disk : Sweep or None
-        The disk as a rigid body on the flexible shaft.
+        The disk as a rigid body on the flexible shaft (a whole rotor: every disk rigid).
+    per_disk : tuple of (str, Sweep)
+        A whole rotor: each bladed disk alone, hub clamped, fixed frame, by name.
+    rigid_name : str
+        Name of ``rigid_disk`` in ``results.json``.
     """
 
     flexible_disk: Sweep | None = None
     rigid_disk: Sweep | None = None
+    per_disk: tuple[tuple[str, Sweep], ...] = ()
+    rigid_name: str = RIGID_DISK
 
     def items(self) -> list[tuple[str, Sweep]]:
         """``(name, sweep)`` of the systems present, named as in ``results.json``."""
         return [(name, sw) for name, sw in ((FLEXIBLE_DISK, self.flexible_disk),
-                                            (RIGID_DISK, self.rigid_disk)) if sw is not None]
+                                            *self.per_disk,
+                                            (self.rigid_name, self.rigid_disk))
+                if sw is not None]
 
 
 @dataclass(frozen=True, eq=False)
@@ -124,6 +170,12 @@ class AnalysisResult:
     interference : bladeshaft.fe.InterferenceDiagram or None
     margins : tuple of InterferenceMargin
         Nearest mode to each engine order at every positive interference speed.
+    critical_speeds : tuple of CriticalSpeed
+        Crossings of the reported modes with the 1x line (fixed frame).
+    critical_speed_map : CriticalSpeedMap or None
+        Whole rotors on bearings: undamped critical speeds against bearing stiffness.
+    shapes : tuple of ShaftLineShape
+        Whole rotors: the shaft lines of the modes at the first critical speeds.
     """
 
     spec: object
@@ -135,6 +187,14 @@ class AnalysisResult:
     strip_convergence: StripConvergence | None = None
     interference: object | None = None
     margins: tuple[InterferenceMargin, ...] = ()
+    critical_speeds: tuple[CriticalSpeed, ...] = ()
+    critical_speed_map: CriticalSpeedMap | None = None
+    shapes: tuple[ShaftLineShape, ...] = ()
+
+    @property
+    def reported(self) -> Sweep:
+        """The Campbell sweep restricted to ``[analysis] n_modes`` (all if not given)."""
+        return self.campbell.lowest(self.spec.analysis.n_modes)
 
 
 def campbell_step(spec) -> Sweep:
@@ -145,10 +205,21 @@ def campbell_step(spec) -> Sweep:
 def uncoupled_step(spec) -> UncoupledSweeps:
     """The uncoupled sweeps, in the fixed frame on a flexible shaft only."""
     rotor, an = spec.rotor, spec.analysis
-    if an.frame != "fixed" or rotor.shaft.is_rigid:
+    opts = an.assembly_options
+    if an.frame != "fixed":
+        return UncoupledSweeps()
+    if not rotor.is_single_station:
+        stations = {i: station for i, station, _ in rotor.flexible_disks}
+        per_disk = tuple((flexible_disk_name(i, stations[i]),
+                          campbell(alone, an.speeds_rad_s, **opts).lowest(an.n_modes))
+                         for i, alone in rotor.hub_clamped_disks())
+        return UncoupledSweeps(
+            per_disk=per_disk, rigid_name=RIGID_DISKS,
+            rigid_disk=None if not per_disk else campbell(rotor.with_rigid_disks(),
+                                                          an.speeds_rad_s, **opts))
+    if rotor.shaft.is_rigid:
         return UncoupledSweeps()
     flexible, rigid = rotor.uncoupled()
-    opts = an.assembly_options
     return UncoupledSweeps(
         flexible_disk=None if flexible is None else campbell(flexible, an.speeds_rad_s, **opts),
         rigid_disk=campbell(rigid, an.speeds_rad_s, **opts))
@@ -233,6 +304,38 @@ def interference_step(spec, log: Log | None = None):
     return diagram, margins
 
 
+def critical_map_step(spec) -> CriticalSpeedMap | None:
+    """Whole rotors on bearings: the undamped critical speed map (:data:`MAP_POINTS`)."""
+    rotor, an = spec.rotor, spec.analysis
+    bearings = [b for b in rotor.bearings if not b.clamped] if not rotor.is_single_station else []
+    if not bearings or an.frame != "fixed":
+        return None
+    nominal = np.concatenate([np.ravel(b.coefficients(s)[0])[[0, 3]] for b in bearings
+                              for s in (b.speeds_rad_s if b.is_tabulated else [0.0])])
+    nominal = nominal[nominal > 0]
+    centre = float(np.exp(np.mean(np.log(nominal)))) if nominal.size else 1e8
+    options = {k: v for k, v in an.assembly_options.items() if k != "frame"}
+    return critical_speed_map(rotor, centre * np.logspace(-2.0, 2.0, MAP_POINTS),
+                              1.5 * float(np.max(an.speeds_rad_s)), **options)
+
+
+def shapes_step(spec, sweep: Sweep, criticals) -> tuple[ShaftLineShape, ...]:
+    """Whole rotors: shaft lines of the modes at the first critical speeds (at the nearest
+    sweep point), else of the four lowest modes at the top speed."""
+    rotor = spec.rotor
+    if rotor.is_single_station:
+        return ()
+    speeds = sweep.speed_rad_s
+    opts = spec.analysis.assembly_options
+    if not criticals:
+        return shaft_line_shapes(rotor, sweep, speeds.size - 1, **opts)
+    out = []
+    for c in list(criticals)[:MAX_SHAPES]:
+        k = int(np.argmin(np.abs(speeds - c.speed_rad_s)))
+        out.extend(shaft_line_shapes(rotor, sweep, k, [c.mode], **opts))
+    return tuple(out)
+
+
 def run(spec, *, log: Log | None = None) -> AnalysisResult:
     """Every step the model file asks for (module docstring), timed in ``log``."""
     def step(label: str, fn, *args):
@@ -243,13 +346,18 @@ def run(spec, *, log: Log | None = None) -> AnalysisResult:
         return out
 
     coupled = step("campbell", campbell_step, spec)
+    reported = coupled.lowest(spec.analysis.n_modes)
     uncoupled = step("uncoupled", uncoupled_step, spec)
     diagram, margins = step("interference", interference_step, spec, log)
+    criticals = tuple(critical_speeds(reported)) if reported.frame == "fixed" else ()
     return AnalysisResult(
         spec=spec,
         campbell=coupled,
         uncoupled=uncoupled,
-        resonances=tuple(resonances(coupled, spec.analysis.engine_orders)),
+        resonances=tuple(resonances(reported, spec.analysis.engine_orders)),
+        critical_speeds=criticals,
+        critical_speed_map=step("critical speed map", critical_map_step, spec),
+        shapes=step("shaft-line shapes", shapes_step, spec, reported, criticals),
         stiffness_cases=step("stiffness sweeps", stiffness_step, spec),
         convergence=step("convergence in pairs", convergence_step, spec),
         strip_convergence=step("convergence in strips", strip_step, spec),

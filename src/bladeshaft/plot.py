@@ -21,12 +21,13 @@ if TYPE_CHECKING:
 
     from .analysis import AnalysisResult, StiffnessCase, StripConvergence
     from .fe import InterferenceDiagram
-    from .resonance import Resonance
-    from .sweep import ModalConvergence, Sweep
+    from .resonance import CriticalSpeed, Resonance
+    from .shapes import ShaftLineShape
+    from .sweep import CriticalSpeedMap, ModalConvergence, Sweep
 
 __all__ = ["campbell_diagram", "stiffness_diagram", "convergence_diagram", "interference_diagram",
-           "strip_convergence_diagram", "stiffness_case_diagram", "main_job_figures",
-           "save_main_job_figures"]
+           "strip_convergence_diagram", "stiffness_case_diagram", "critical_speed_map_diagram",
+           "shaft_line_diagram", "main_job_figures", "save_main_job_figures"]
 
 
 def _axes(ax):
@@ -80,6 +81,7 @@ def campbell_diagram(
     ax=None,
     engine_orders: Sequence[int] = (),
     resonances: Sequence[Resonance] = (),
+    critical_speeds: Sequence[CriticalSpeed] = (),
     uncoupled: Mapping[str, Sweep] | None = None,
     max_frequency_hz: float | None = None,
     operating_range_rad_s: tuple[float, float] | None = None,
@@ -95,6 +97,8 @@ def campbell_diagram(
         Orders k of the excitation lines ``f = k Omega / 2 pi``.
     resonances : sequence of Resonance
         Marked as points.
+    critical_speeds : sequence of CriticalSpeed
+        Marked as crosses on the 1x line (drawn if order 1 is not among ``engine_orders``).
     uncoupled : mapping of name to Sweep, optional
         Drawn thin grey for comparison (paper Fig. 14).
     operating_range_rad_s : (low, high), optional
@@ -119,6 +123,12 @@ def campbell_diagram(
     if resonances:
         ax.plot([r.speed_rad_s for r in resonances], [r.frequency_hz for r in resonances],
                 "o", ms=4, mfc="none", mec="k", label="resonance")
+    if critical_speeds:
+        if 1 not in engine_orders:
+            ax.plot(speed, speed / (2 * np.pi), color="k", lw=0.6, alpha=0.5)
+        ax.plot([c.speed_rad_s for c in critical_speeds],
+                [c.frequency_hz for c in critical_speeds], "x", ms=7, mew=1.6, color="k",
+                label="critical speed (1x)")
     ax.plot([], [], "k-", lw=1.2, label="forward whirl")
     ax.plot([], [], "k--", lw=1.2, label="backward whirl")
     ax.set_xlim(speed[0], speed[-1])
@@ -271,12 +281,89 @@ def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None,
                              max_frequency_hz=top, title=title, ax=ax)
 
 
+def critical_speed_map_diagram(cmap: CriticalSpeedMap, *, ax=None, title: str | None = None):
+    """Undamped critical speeds against a common bearing stiffness (log-log).
+
+    Forward whirl solid, backward dashed; each bearing's own ``kxx`` and ``kyy`` are drawn
+    thin (a vertical line if constant, a curve against speed if tabulated): where they
+    cross a branch the rotor has (undamped, isotropic-equivalent) critical speeds.
+    """
+    ax = _axes(ax)
+    k = cmap.stiffness_n_m
+    for j in range(cmap.forward_rad_s.shape[1]):
+        ax.plot(k, cmap.forward_rad_s[:, j], "-", color=f"C{j % 10}", lw=1.5,
+                label=f"forward {j + 1}")
+    for j in range(cmap.backward_rad_s.shape[1]):
+        ax.plot(k, cmap.backward_rad_s[:, j], "--", color=f"C{j % 10}", lw=1.2,
+                label=f"backward {j + 1}")
+    for b in cmap.bearings:
+        if b.clamped:
+            continue
+        for name, ls in (("kxx", ":"), ("kyy", "-.")):
+            value = getattr(b, name)
+            if b.is_tabulated:
+                ax.plot(np.broadcast_to(value, b.speeds_rad_s.shape), b.speeds_rad_s, ls,
+                        color="0.35", lw=0.9,
+                        label=f"bearing at station {b.station}: {name}")
+            elif value > 0:
+                ax.axvline(value, ls=ls, color="0.35", lw=0.9,
+                           label=f"bearing at station {b.station}: {name}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(k[0], k[-1])
+    finite = np.concatenate([cmap.forward_rad_s.ravel(), cmap.backward_rad_s.ravel()])
+    finite = finite[np.isfinite(finite)]
+    if finite.size:
+        ax.set_ylim(0.8 * finite.min(), cmap.max_speed_rad_s)
+    return _finish(ax, xlabel="common bearing stiffness k [N/m] (isotropic, undamped)",
+                   ylabel="critical speed $\\Omega$ [rad/s]",
+                   title=title or "undamped critical speed map", ncol=2, which="both")
+
+
+def shaft_line_diagram(shapes: Sequence[ShaftLineShape], *, ax=None, title: str | None = None):
+    """Deflected shaft lines ``Re(u)`` (solid) and ``Re(v)`` (dashed) along ``Z``.
+
+    Each mode normalized to a largest translation of 1; bladed disks marked by diamonds,
+    rigid disks by squares, bearings by triangles, stations by ticks.
+    """
+    ax = _axes(ax)
+    for j, shape in enumerate(shapes):
+        color = f"C{j % 10}"
+        label = (f"mode {shape.mode}: {shape.frequency_hz:.4g} Hz at {shape.speed_rad_s:.4g} "
+                 f"rad/s, {shape.whirl}")
+        ax.plot(shape.z_m, shape.u.real, "-", color=color, lw=1.5, label=f"{label}, u")
+        ax.plot(shape.z_m, shape.v.real, "--", color=color, lw=1.2, label=f"{label}, v")
+    if shapes:
+        first = shapes[0]
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.plot(first.station_z_m, np.zeros_like(first.station_z_m), "|", color="k", ms=8)
+        flexible = first.disk_flexible
+        for mask, marker, name in ((flexible, "D", "bladed disk"), (~flexible, "s", "rigid disk")):
+            if np.any(mask):
+                ax.plot(first.disk_z_m[mask], np.zeros(int(mask.sum())), marker, ms=9,
+                        mfc="none", mec="k", mew=1.4, label=name)
+        if first.bearing_z_m.size:
+            ax.plot(first.bearing_z_m, np.full(first.bearing_z_m.size, -1.1), "^", ms=9,
+                    color="0.3", label="bearing")
+    ax.set_ylim(-1.25, 1.25)
+    return _finish(ax, xlabel="axial position Z [m]",
+                   ylabel="deflection u, v (largest translation = 1) [-]",
+                   title=title or "deflected shaft line", ncol=1)
+
+
 def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     """Every figure of the main job as ``(file name, axes)``, drawn one at a time."""
     an = result.spec.analysis
     yield "campbell.png", campbell_diagram(
-        result.campbell, engine_orders=an.engine_orders, resonances=result.resonances,
-        uncoupled=dict(result.uncoupled.items()), operating_range_rad_s=an.operating_range_rad_s)
+        result.reported, engine_orders=an.engine_orders, resonances=result.resonances,
+        critical_speeds=result.critical_speeds, uncoupled=dict(result.uncoupled.items()),
+        operating_range_rad_s=an.operating_range_rad_s)
+    if result.critical_speed_map is not None:
+        yield "critical_speed_map.png", critical_speed_map_diagram(result.critical_speed_map)
+    for i, shape in enumerate(result.shapes):
+        yield f"shaft_line_{i + 1}.png", shaft_line_diagram(
+            [shape], title=f"deflected shaft line, mode {shape.mode} at {shape.speed_rad_s:g} "
+            "rad/s")
     for case in result.stiffness_cases:
         name = (f"stiffness_{case.speed_rad_s:g}rad_s_b{case.n_modes}"
                 f"{'' if case.coriolis else '_no_coriolis'}.png")

@@ -42,6 +42,44 @@
     [interference]              # optional, FE disks: ZZENF diagram of every nodal diameter
     speeds_rad_s = [0.0, 400.0] # rotating frame, hub clamped, prestress, no Coriolis
     n_modes = 4                 # mode families per nodal diameter
+
+A whole rotor (a shaft of stations on bearings carrying several disks) replaces ``[disk]``
+by ``[[disk]]`` tables and adds ``[[bearing]]`` tables::
+
+    [shaft]
+    kind = "beam"               # or "matrices" (file = "shaft.npz", bladeshaft.shaft.matrices)
+    positions_m = [0.0, 0.2, 0.45, 0.7]   # station positions along +Z, increasing (m)
+    outer_diameter_m = 0.08     # scalar or one per element (m)
+    inner_diameter_m = 0.0      # optional, scalar or one per element (m), default 0
+    youngs_modulus_pa = 211e9
+    shear_modulus_pa = 81.2e9
+    density_kg_m3 = 7810.0      # 0: a massless shaft (condensed statically)
+    shear = true                # optional; false: Euler-Bernoulli (rotary inertia kept)
+
+    [[bearing]]                 # optional, one table per bearing (none: free-free)
+    station = 0                 # 0-based station index
+    kxx = 1e8                   # N/m; kxy, kyx, kyy likewise, default 0
+    cxx = 0.0                   # N s/m; cxy, cyx, cyy likewise, default 0
+    # or tabulated: speeds_rad_s = [...], kxx = [...], ... (one entry per speed; linear
+    # interpolation, the Campbell speeds must lie inside the table); or clamped = true
+
+    [[disk]]                    # optional, one table per disk
+    station = 2
+    modes = "fan.npz"           # flexible, keys as in [disk]; or generator = "fe" with its
+                                # keys and sub-tables ([disk.geometry] ...)
+    [[disk]]
+    station = 3
+    mass = 30.0                 # rigid: kg; polar_inertia, diametral_inertia in kg m^2
+    polar_inertia = 0.4         #        (about the station point; default 0)
+    diametral_inertia = 0.2
+
+    [analysis]                  # as above, and
+    n_modes = 20                # optional: report the lowest n at each speed (default all)
+
+On a whole rotor ``[stiffness_sweep]``, ``[convergence]`` and ``[interference]`` are refused
+(they study one disk on the single-station support); the main job adds the critical speeds,
+the undamped critical speed map and the shaft-line shapes, and its uncoupled curves are
+each bladed disk alone (hub clamped) and the rotor with every disk rigid.
 """
 
 from __future__ import annotations
@@ -56,7 +94,8 @@ import numpy as np
 from .._validate import as_array, as_bool, as_choice, as_float, as_int
 from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..errors import ModelError
-from ..model import SHAFT_KINDS, BladedDisk, Rotor, Shaft
+from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
+from ..shaft import COEFFICIENTS, BeamShaft, Bearing, MatrixShaft, RigidDisk, load_shaft_npz
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
@@ -66,14 +105,23 @@ __all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpe
 _SECTIONS = {
     "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance"},
     "shaft": {"kind", "EI", "length", "stiffness", "damping", "mass_kg",
-              "diametral_inertia_kg_m2", "polar_inertia_kg_m2"},
+              "diametral_inertia_kg_m2", "polar_inertia_kg_m2", "file", "positions_m",
+              "outer_diameter_m", "inner_diameter_m", "youngs_modulus_pa", "shear_modulus_pa",
+              "density_kg_m3", "shear"},
+    "bearing": {"station", *COEFFICIENTS, "speeds_rad_s", "clamped"},
     "analysis": {"speeds_rad_s", "frame", "coriolis", "centrifugal_stiffening",
-                 "stiffening_source", "engine_orders", "operating_range_rad_s"},
+                 "stiffening_source", "engine_orders", "operating_range_rad_s", "n_modes"},
     "stiffness_sweep": {"speeds_rad_s", "scale", "n_modes", "coriolis"},
     "convergence": {"speed_rad_s", "strips"},
     "interference": {"speeds_rad_s", "n_modes"},
 }
-_REQUIRED_SECTIONS = ("disk", "shaft", "analysis")
+_REQUIRED_SECTIONS = ("shaft", "analysis")  # and [disk] for the single-station kinds
+STATION_SHAFT_KINDS = ("beam", "matrices")
+"""``shaft.kind`` of a whole rotor (a shaft of stations, with [[bearing]] and [[disk]])."""
+_BEAM_KEYS = {"kind", "positions_m", "outer_diameter_m", "inner_diameter_m",
+              "youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3", "shear"}
+_RIGID_DISK_KEYS = {"station", "mass", "polar_inertia", "diametral_inertia"}
+_SINGLE_DISK_ONLY = ("stiffness_sweep", "convergence", "interference")
 _SHAFT_INERTIA = ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2")
 _SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", *_SHAFT_INERTIA},
                "matrix": {"kind", "stiffness", "damping", *_SHAFT_INERTIA},
@@ -91,6 +139,7 @@ class Analysis:
     stiffening_source: str = "auto"
     engine_orders: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     operating_range_rad_s: tuple[float, float] | None = None
+    n_modes: int | None = None
 
     @property
     def assembly_options(self) -> dict:
@@ -270,8 +319,10 @@ def _analysis(table, rotor: Rotor) -> Analysis:
                                     choices=STIFFENING_SOURCES),
         engine_orders=_engine_orders(table.get("engine_orders", 6)),
         operating_range_rad_s=_operating_range(table.get("operating_range_rad_s")),
+        n_modes=(None if "n_modes" not in table else
+                 as_int(table["n_modes"], name="analysis.n_modes", minimum=1)),
     )
-    if analysis.frame == "rotating" and not rotor.shaft.is_rigid:
+    if analysis.frame == "rotating" and not (rotor.is_single_station and rotor.shaft.is_rigid):
         raise ModelError("analysis.frame = 'rotating' needs shaft.kind = 'rigid'")
     return analysis
 
@@ -327,6 +378,134 @@ def _interference(table, fe_params) -> InterferenceSpec:
     return InterferenceSpec(tuple(float(v) for v in speeds), n)
 
 
+# -- whole rotors: [shaft] kind = "beam" / "matrices", [[bearing]], [[disk]] -------------
+def _station_shaft(table: dict, base_dir: Path) -> BeamShaft | MatrixShaft:
+    """``[shaft]`` of a whole rotor: beam elements between stations, or matrices."""
+    kind = table["kind"]
+    if kind == "matrices":
+        wrong = sorted(set(table) - {"kind", "file"})
+        if wrong:
+            raise ModelError(f"shaft key(s) {wrong} do not apply to kind = 'matrices'; "
+                             "allowed: ['file', 'kind']")
+        if not isinstance(table.get("file"), str):
+            raise ModelError("shaft.file must name the shaft .npz file (relative to the TOML "
+                             "file) for kind = 'matrices'")
+        return load_shaft_npz(base_dir / table["file"])
+    wrong = sorted(set(table) - _BEAM_KEYS)
+    if wrong:
+        raise ModelError(f"shaft key(s) {wrong} do not apply to kind = 'beam'; allowed: "
+                         f"{sorted(_BEAM_KEYS)}")
+    values = {key: _required(table, key, "shaft")
+              for key in ("positions_m", "outer_diameter_m", "youngs_modulus_pa",
+                          "shear_modulus_pa", "density_kg_m3")}
+    return BeamShaft(**values, inner_diameter_m=table.get("inner_diameter_m", 0.0),
+                     shear=as_bool(table.get("shear", True), name="shaft.shear"))
+
+
+def _array_of_tables(value, section: str) -> list[dict]:
+    if isinstance(value, dict):
+        raise ModelError(f"[{section}] must be an array of tables, written [[{section}]] (one "
+                         "per item)")
+    if not isinstance(value, list) or not all(isinstance(t, dict) for t in value):
+        raise ModelError(f"[[{section}]] must be an array of tables")
+    return value
+
+
+def _station(table: dict, label: str, n_stations: int) -> int:
+    if "station" not in table:
+        raise ModelError(f"{label}: station is required (a 0-based station index)")
+    return as_int(table["station"], name=f"{label}.station", minimum=0,
+                  maximum=n_stations - 1)
+
+
+def _bearings(tables, n_stations: int) -> tuple[Bearing, ...]:
+    """``[[bearing]]``: constant or tabulated 2 x 2 stiffness and damping, or a clamp."""
+    out = []
+    for i, table in enumerate(_array_of_tables(tables, "bearing")):
+        label = f"[[bearing]] #{i + 1}"
+        unknown = sorted(set(table) - _SECTIONS["bearing"])
+        if unknown:
+            raise ModelError(f"unknown key(s) {unknown} in {label}; allowed: "
+                             f"{sorted(_SECTIONS['bearing'])}")
+        station = _station(table, label, n_stations)
+        kwargs = {k: table[k] for k in (*COEFFICIENTS, "speeds_rad_s") if k in table}
+        try:
+            out.append(Bearing(station, **kwargs,
+                               clamped=as_bool(table.get("clamped", False),
+                                               name=f"{label}.clamped")))
+        except ModelError as exc:
+            raise ModelError(f"{label}: {exc}") from None
+    return tuple(out)
+
+
+def _station_disk_table(table: dict, label: str, n_stations: int) -> tuple[int, str]:
+    """The station and kind (``"rigid"``, ``"modes"``, ``"fe"``) of a ``[[disk]]`` table."""
+    station = _station(table, label, n_stations)
+    rigid = sorted(set(table) & (_RIGID_DISK_KEYS - {"station"}))
+    flexible = sorted(set(table) & {"modes", "generator"})
+    if rigid and flexible:
+        raise ModelError(f"{label}: give either a flexible disk ({' / '.join(flexible)}) or a "
+                         f"rigid one ({', '.join(rigid)}), not both")
+    if rigid:
+        unknown = sorted(set(table) - _RIGID_DISK_KEYS)
+        if unknown:
+            raise ModelError(f"unknown key(s) {unknown} in {label} (a rigid disk); allowed: "
+                             f"{sorted(_RIGID_DISK_KEYS)}")
+        if "mass" not in table:
+            raise ModelError(f"{label}: mass is required for a rigid disk (kg)")
+        return station, "rigid"
+    if not flexible:
+        raise ModelError(f"{label} needs modes = \"disk.npz\" or generator = \"fe\" (a bladed "
+                         "disk), or mass, polar_inertia, diametral_inertia (a rigid disk)")
+    if "generator" in table:
+        from .generated_disk import _KEYS
+
+        unknown = sorted(set(table) - _KEYS - {"station"})
+        if unknown:
+            raise ModelError(f"unknown key(s) {unknown} in {label} (generator = 'fe'); "
+                             f"allowed: {sorted(_KEYS | {'station'})}")
+        return station, "fe"
+    unknown = sorted(set(table) - _SECTIONS["disk"] - {"station"})
+    if unknown:
+        raise ModelError(f"unknown key(s) {unknown} in {label}; allowed: "
+                         f"{sorted(_SECTIONS['disk'] | {'station'})}")
+    return station, "modes"
+
+
+def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path | None):
+    """``[[disk]]``: every table checked first, then the disks built (FE ones last)."""
+    tables = _array_of_tables(tables, "disk")
+    kinds = [_station_disk_table(t, f"[[disk]] #{i + 1}", n_stations)
+             for i, t in enumerate(tables)]
+    disks = []
+    for i, (table, (station, kind)) in enumerate(zip(tables, kinds, strict=True)):
+        label = f"[[disk]] #{i + 1}"
+        try:
+            if kind == "rigid":
+                disks.append(RigidDisk(station, as_float(table["mass"], name=f"{label}.mass",
+                                                         nonnegative=True),
+                                       *(as_float(table.get(k, 0.0), name=f"{label}.{k}",
+                                                  nonnegative=True)
+                                         for k in ("polar_inertia", "diametral_inertia"))))
+                continue
+            rest = {k: v for k, v in table.items() if k != "station"}
+            disk, _ = _disk(rest, base_dir, log, cache_dir)
+            disks.append(MountedDisk(station, disk))
+        except ModelError as exc:
+            raise ModelError(f"{label}: {exc}") from None
+    return tuple(disks)
+
+
+def _check_tables_cover(rotor: Rotor, analysis: Analysis) -> None:
+    """Every tabulated bearing's table must hold the Campbell speeds (no extrapolation)."""
+    low, high = float(np.min(analysis.speeds_rad_s)), float(np.max(analysis.speeds_rad_s))
+    for b in rotor.bearings:
+        if b.is_tabulated and not (b.speeds_rad_s[0] <= low and high <= b.speeds_rad_s[-1]):
+            raise ModelError(f"{b.label}: analysis.speeds_rad_s ({low:g} to {high:g} rad/s) "
+                             f"reach outside its table speeds_rad_s ({b.speeds_rad_s[0]:g} to "
+                             f"{b.speeds_rad_s[-1]:g} rad/s); extend the table")
+
+
 def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
                cache_dir: str | Path | None = None) -> ModelFile:
     """Read and validate a TOML model file.
@@ -359,13 +538,39 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         if section not in doc:
             raise ModelError(f"{path}: missing section [{section}]")
     for section, table in doc.items():
-        if section != "disk":  # [disk] is checked by the kind of disk it describes
+        if section not in ("disk", "bearing"):  # checked by the kind of item they describe
             _check_keys(table, section)  # every key, before any expensive step
 
-    disk, fe_params = _disk(doc["disk"], path.parent, log,
-                            None if cache_dir is None else Path(cache_dir))
-    rotor = Rotor(disk, _shaft(doc["shaft"]))
+    cache = None if cache_dir is None else Path(cache_dir)
+    whole = as_choice(doc["shaft"].get("kind"), name="shaft.kind",
+                      choices=SHAFT_KINDS + STATION_SHAFT_KINDS) in STATION_SHAFT_KINDS
+    if whole:
+        refused = [f"[{s}]" for s in _SINGLE_DISK_ONLY if s in doc]
+        if refused:
+            raise ModelError(f"{path}: {', '.join(refused)} apply to one disk on the "
+                             f"single-station support (shaft.kind {list(SHAFT_KINDS)}), not "
+                             "to a whole rotor; run the disk alone in a model file of its own")
+        shaft = _station_shaft(doc["shaft"], path.parent)
+        bearings = _bearings(doc.get("bearing", []), shaft.n_stations)
+        disks = _station_disks(doc.get("disk", []), shaft.n_stations, path.parent, log, cache)
+        rotor, fe_params = Rotor(shaft=shaft, bearings=bearings, disks=disks), None
+    else:
+        if "bearing" in doc:
+            raise ModelError(f"{path}: [[bearing]] tables need a shaft of stations "
+                             f"(shaft.kind {list(STATION_SHAFT_KINDS)})")
+        if "disk" not in doc:
+            raise ModelError(f"{path}: missing section [disk]")
+        if isinstance(doc["disk"], list):
+            raise ModelError(f"{path}: [[disk]] tables (disks at stations) need a shaft of "
+                             f"stations (shaft.kind {list(STATION_SHAFT_KINDS)}); the "
+                             "single-station kinds carry one [disk] table")
+        disk, fe_params = _disk(doc["disk"], path.parent, log, cache)
+        rotor = Rotor(disk, _shaft(doc["shaft"]))
     analysis = _analysis(doc["analysis"], rotor)
+    if analysis.n_modes is not None and analysis.n_modes > rotor.n_dof:
+        raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
+                         f"{analysis.n_modes}")
+    _check_tables_cover(rotor, analysis)
     return ModelFile(
         path=path, rotor=rotor, analysis=analysis,
         stiffness_sweep=(_stiffness_sweep(doc["stiffness_sweep"], rotor, analysis)

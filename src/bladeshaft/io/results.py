@@ -8,9 +8,17 @@ Contract keys::
     growth_rate_1_s  [K][n] Re(lambda), same order (positive: unstable)
     whirl            [K][n] "forward" | "backward", same order
 
+With ``[analysis] n_modes`` every per-speed list holds the lowest ``n_modes`` modes of that
+speed (``n`` = ``n_modes``); ``any_unstable`` still covers every computed mode.
+
 Extensions: ``forward_fraction`` [K][n] (kinetic-energy share of forward whirl, same
 order), ``unstable`` [K][n] (growth beyond the solve's error bound, see :mod:`bladeshaft.solve`),
-``growth_rate_tolerance_1_s`` [K][n] (that bound),
+``growth_rate_tolerance_1_s`` [K][n] (that bound), ``log_decrement`` and ``damping_ratio``
+[K][n] (ROSS's definitions, ``-2 pi Re / Im`` and ``-Re / |lambda|``; null for a mode that
+does not oscillate), ``any_unstable``, ``critical_speeds`` (forward and backward crossings
+of the 1x line: mode, speed_rad_s, speed_rpm, frequency_hz, whirl, damping_ratio,
+log_decrement), ``critical_speed_map`` (whole rotors on bearings: undamped critical speeds
+against a common bearing stiffness),
 ``curve`` [K][n] (1-based tracked-curve number of each entry: the entries of one
 curve across speeds form one continuous mode), ``resonances`` (engine-order crossings),
 ``uncoupled`` and ``stiffness_sweeps`` (the same layout, over speed or stiffness scale),
@@ -42,15 +50,31 @@ def _finite(x):
     return [None if not math.isfinite(v) else float(v) for v in x]
 
 
+def _clean(value):
+    """A dataclass dict for JSON: non-finite floats become null."""
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def sweep_dict(sweep: Sweep) -> dict:
-    """The per-point lists of a sweep, each row ascending in frequency."""
+    """The per-point lists of a sweep, each row ascending in frequency.
+
+    Points a sweep leaves out (NaN, :meth:`Sweep.lowest`) are dropped from each row.
+    """
     order = sweep.ascending()
+    width = int(np.max(np.sum(np.isfinite(sweep.frequency_hz), axis=1), initial=0))
+    order = order[:, :width]
     take = lambda a: np.take_along_axis(a, order, axis=1)  # noqa: E731
     out = {
         "frame": sweep.frame,
         sweep.parameter_name: _finite(sweep.parameter),
         "frequency_hz": [_finite(r) for r in take(sweep.frequency_hz)],
         "growth_rate_1_s": [_finite(r) for r in take(sweep.growth_rate_1_s)],
+        "log_decrement": [_finite(r) for r in take(sweep.log_decrement)],
+        "damping_ratio": [_finite(r) for r in take(sweep.damping_ratio)],
         "whirl": take(sweep.whirl).tolist(),
         "forward_fraction": [_finite(r) for r in take(sweep.forward_fraction)],
         "unstable": take(sweep.unstable).tolist(),
@@ -69,8 +93,56 @@ def _stiffness_case(case: StiffnessCase) -> dict:
     return doc
 
 
+def _whole_rotor_summary(result: AnalysisResult) -> dict:
+    from ..model import MountedDisk
+    from ..shaft import COEFFICIENTS, BeamShaft
+
+    rotor, an = result.spec.rotor, result.spec.analysis
+    disks = []
+    for i, d in enumerate(rotor.disks):
+        entry = {"index": i, "station": d.station}
+        if isinstance(d, MountedDisk):
+            bd = d.disk
+            entry.update(kind="flexible", n_blades=bd.n_blades, n_mode_pairs=bd.n_modes,
+                         disk_frequency_hz=bd.frequency_hz.tolist(),
+                         disk_mass_kg=bd.total_mass_kg,
+                         polar_inertia_kg_m2=bd.polar_inertia_kg_m2,
+                         diametral_inertia_kg_m2=bd.diametral_inertia_kg_m2)
+        else:
+            entry.update(kind="rigid", disk_mass_kg=d.mass_kg,
+                         polar_inertia_kg_m2=d.polar_inertia_kg_m2,
+                         diametral_inertia_kg_m2=d.diametral_inertia_kg_m2)
+        disks.append(entry)
+    bearings = []
+    for b in rotor.bearings:
+        entry = {"station": b.station, "clamped": b.clamped, "tabulated": b.is_tabulated}
+        if b.is_tabulated:
+            entry["speeds_rad_s"] = b.speeds_rad_s.tolist()
+        if not b.clamped:
+            entry.update({k: np.ravel(getattr(b, k)).tolist() if b.is_tabulated
+                          else float(getattr(b, k)) for k in COEFFICIENTS})
+        bearings.append(entry)
+    shaft = rotor.shaft
+    return {
+        "rotor": "whole",
+        "shaft_kind": "beam" if isinstance(shaft, BeamShaft) else "matrices",
+        "n_stations": rotor.n_stations,
+        "positions_m": rotor.positions_m.tolist(),
+        "shaft_mass_kg": shaft.total_mass_kg if isinstance(shaft, BeamShaft) else None,
+        "shear": shaft.shear if isinstance(shaft, BeamShaft) else None,
+        "disks": disks,
+        "bearings": bearings,
+        "n_modes_reported": an.n_modes,
+        "coriolis": an.coriolis,
+        "centrifugal_stiffening": an.centrifugal_stiffening,
+        "engine_orders": list(an.engine_orders),
+    }
+
+
 def _model_summary(result: AnalysisResult) -> dict:
     spec = result.spec
+    if not spec.rotor.is_single_station:
+        return _whole_rotor_summary(result)
     disk, shaft, an = spec.rotor.disk, spec.rotor.shaft, spec.analysis
     return {
         "n_blades": disk.n_blades,
@@ -85,14 +157,28 @@ def _model_summary(result: AnalysisResult) -> dict:
         "coriolis": an.coriolis,
         "centrifugal_stiffening": an.centrifugal_stiffening,
         "engine_orders": list(an.engine_orders),
+        "n_modes_reported": an.n_modes,
     }
 
 
 def results_document(result: AnalysisResult) -> dict:
     """The ``results.json`` document of an analysis (contract keys, then extensions)."""
-    out = sweep_dict(result.campbell)
+    out = sweep_dict(result.reported)
+    out["any_unstable"] = bool(result.campbell.unstable.any())
     out["coordinates"] = list(result.campbell.coordinates)
     out["resonances"] = [asdict(r) for r in result.resonances]
+    if result.campbell.frame == "fixed":
+        out["critical_speeds"] = [_clean(asdict(c)) for c in result.critical_speeds]
+    if result.critical_speed_map is not None:
+        cmap = result.critical_speed_map
+        out["critical_speed_map"] = {
+            "definition": "undamped synchronous critical speeds, every bearing replaced by an "
+                          "isotropic undamped one of stiffness k (clamps kept)",
+            "stiffness_n_m": _finite(cmap.stiffness_n_m),
+            "forward_rad_s": [_finite(r) for r in cmap.forward_rad_s],
+            "backward_rad_s": [_finite(r) for r in cmap.backward_rad_s],
+            "max_speed_rad_s": cmap.max_speed_rad_s,
+        }
     if result.uncoupled.items():
         out["uncoupled"] = {name: sweep_dict(sw) for name, sw in result.uncoupled.items()}
     if result.stiffness_cases:
@@ -129,7 +215,8 @@ def results_document(result: AnalysisResult) -> dict:
         for entry in out["resonances"]:
             entry["in_operating_range"] = bool(low <= entry["speed_rad_s"] <= high)
     out["units"] = {"speed_rad_s": "rad/s", "frequency_hz": "Hz", "growth_rate_1_s": "1/s",
-                    "growth_rate_tolerance_1_s": "1/s",
+                    "growth_rate_tolerance_1_s": "1/s", "log_decrement": "-",
+                    "damping_ratio": "-", "speed_rpm": "rev/min", "stiffness_n_m": "N/m",
                     "stiffness_scale": "factor on the shaft stiffness (on EI for a cantilever)"}
     return out
 
