@@ -323,8 +323,10 @@ def critical_speed_map_diagram(cmap: CriticalSpeedMap, *, ax=None, title: str | 
 def shaft_line_diagram(shapes: Sequence[ShaftLineShape], *, ax=None, title: str | None = None):
     """Deflected shaft lines ``Re(u)`` (solid) and ``Re(v)`` (dashed) along ``Z``.
 
-    Each mode normalized to a largest translation of 1; bladed disks marked by diamonds,
-    rigid disks by squares, bearings by triangles, stations by ticks.
+    The snapshot at the instant the largest station translation is real (a circular
+    forward whirl shows ``v = 0`` there), each mode scaled to a largest amplitude of 1;
+    bladed disks marked by diamonds, rigid disks by squares, bearings by triangles,
+    stations by ticks.
     """
     ax = _axes(ax)
     for j, shape in enumerate(shapes):
@@ -347,7 +349,7 @@ def shaft_line_diagram(shapes: Sequence[ShaftLineShape], *, ax=None, title: str 
                     color="0.3", label="bearing")
     ax.set_ylim(-1.25, 1.25)
     return _finish(ax, xlabel="axial position Z [m]",
-                   ylabel="deflection u, v (largest translation = 1) [-]",
+                   ylabel="deflection Re(u), Re(v) (largest amplitude 1) [-]",
                    title=title or "deflected shaft line", ncol=1)
 
 

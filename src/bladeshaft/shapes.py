@@ -43,8 +43,8 @@ class ShaftLineShape:
         Axial positions along the shaft line [m].
     u, v : (P,) complex arrays
         Complex amplitudes of the translations along the line (``x = Re(X e^{i w t})``),
-        scaled so the largest ``sqrt(|u|^2 + |v|^2)`` is 1 and the largest station
-        translation is real and positive [-].
+        scaled so the largest ``|u|`` or ``|v|`` is 1 and the largest station translation
+        is real and positive [-].
     station_z_m : (n,) array
         Station positions [m].
     disk_z_m : (d,) array
@@ -137,7 +137,7 @@ def shaft_line_shapes(rotor: Rotor, sweep: Sweep, speed_index: int,
         _, v = _hermite(z, q[:, 1], -q[:, 2], per)
         big = np.argmax(np.abs(q[:, :2]))
         phase = q[:, :2].ravel()[big]
-        size = float(np.max(np.hypot(np.abs(u), np.abs(v))))
+        size = float(np.max(np.maximum(np.abs(u), np.abs(v))))
         if size == 0.0 or phase == 0:  # a mode of the disks alone: the shaft line is at rest
             factor = 1.0
         else:
