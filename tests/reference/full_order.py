@@ -131,3 +131,48 @@ def rotating_eigenvalues(m_mat, g_mat, k_mat) -> np.ndarray:
     with threadpool_limits(1):
         lam = scipy.linalg.eig(a, b, right=False)
     return lam[np.lexsort((lam.imag, np.abs(lam.imag)))]
+
+
+def station_rotation(n_pairs: int) -> np.ndarray:
+    """``J``: the quarter turn on every coordinate pair (an independent copy)."""
+    return np.kron(np.eye(n_pairs), np.array([[0.0, -1.0], [1.0, 0.0]]))
+
+
+def whole_rotor_full_order(stages, omega, shaft_mass, shaft_gyroscopic, shaft_stiffness,
+                           bearing_damping=None, k_sigmas=None):
+    """(M, G, K) of a whole lumped rotor in the rotating frame, ``M x'' + G x' + K x = 0``.
+
+    The shaft's station coordinates (station-major ``u, v, phi_x, phi_y``, fixed-frame
+    matrices ``M_s``, ``G_s`` (velocity term ``omega G_s``), ``K_s`` and stationary damping
+    ``C_b``, all isotropic: commuting with ``J``) are rotated with the disks, ``q = R(omega
+    t) x`` (design note, "Whole rotors")::
+
+        M_s x'' + (omega (2 M_s J + G_s) + C_b) x' + (K_s - omega^2 M_s + omega^2 G_s J
+                                                      + omega C_b J) x = 0
+
+    Each stage ``(station, truss)`` adds the full-order rotating-frame matrices of its
+    lumped truss (:func:`full_order_matrices`, every DOF of every free point), its hub
+    block on the station's four coordinates, its point DOFs appended stage by stage.
+    ``k_sigmas``: optional geometric stiffness per stage (or ``None``).
+    """
+    omega = float(omega)
+    ns = shaft_mass.shape[0]
+    j = station_rotation(ns // 2)
+    c_b = np.zeros((ns, ns)) if bearing_damping is None else np.asarray(bearing_damping)
+    blocks = [full_order_matrices(truss, omega, np.zeros((4, 4)),
+                                  None if k_sigmas is None else k_sigmas[i])
+              for i, (_, truss) in enumerate(stages)]
+    size = ns + sum(b[0].shape[0] - 4 for b in blocks)
+    m, g, k = (np.zeros((size, size)) for _ in range(3))
+    m[:ns, :ns] = shaft_mass
+    g[:ns, :ns] = omega * (2.0 * shaft_mass @ j + shaft_gyroscopic) + c_b
+    k[:ns, :ns] = (shaft_stiffness - omega**2 * shaft_mass + omega**2 * shaft_gyroscopic @ j
+                   + omega * c_b @ j)
+    offset = ns
+    for (station, _), (mb, gb, kb) in zip(stages, blocks, strict=True):
+        width = mb.shape[0] - 4
+        idx = np.r_[4 * station:4 * station + 4, offset:offset + width]
+        for target, part in ((m, mb), (g, gb), (k, kb)):
+            target[np.ix_(idx, idx)] += part
+        offset += width
+    return m, g, k
