@@ -88,9 +88,8 @@ def test_bad_generator_input(model_path, old, new, message):
 
 
 def test_interference_needs_the_fe_generator(tmp_path):
-    from tests.disks import beam_rotor_disk
-
     from bladeshaft.io import save_disk_npz
+    from tests.disks import beam_rotor_disk
 
     d = beam_rotor_disk(n_blades=3, n_elements=4, n_modes=1, hub_radius=0.2)
     save_disk_npz(tmp_path / "disk.npz", dict(n_blades=3, nodes=d.nodes, mass=d.mass,
