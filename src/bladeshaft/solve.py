@@ -51,6 +51,7 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.linalg
@@ -216,13 +217,21 @@ class BatchSolution:
     ----------
     eigenvalues : (K, n) complex array
     vectors : (K, n_dof, n) complex array (unit mass norm, phase as in ModalSolution)
-    forward_fraction, growth_rate_tolerance_1_s : (K, n) arrays
+    growth_rate_tolerance_1_s : (K, n) array
+    mass : (K, n_dof, n_dof) array
+        The mass matrices (for the whirl).
+    forward_fraction : (K, n) array
+        Computed on first use (a sweep takes it from its tracked vectors instead).
     """
 
     eigenvalues: np.ndarray
     vectors: np.ndarray
-    forward_fraction: np.ndarray
     growth_rate_tolerance_1_s: np.ndarray
+    mass: np.ndarray
+
+    @cached_property
+    def forward_fraction(self) -> np.ndarray:
+        return forward_fraction(self.vectors, self.mass)
 
 
 def _inv(a: np.ndarray) -> np.ndarray:
@@ -411,8 +420,7 @@ def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
     big = np.argmax(np.abs(x), axis=-2)
     phase = np.take_along_axis(x, big[:, None, :], axis=-2)[:, 0, :]
     x = x * (np.abs(phase) / np.where(phase == 0, 1.0, phase))[:, None, :]
-    return BatchSolution(eigenvalues=lam, vectors=x, forward_fraction=forward_fraction(x, mass),
-                         growth_rate_tolerance_1_s=tol)
+    return BatchSolution(eigenvalues=lam, vectors=x, growth_rate_tolerance_1_s=tol, mass=mass)
 
 
 def natural_modes(matrices: Matrices, *, method: str = "auto") -> ModalSolution:
