@@ -109,3 +109,16 @@ def test_two_stage_fan_critical_speeds_against_a_rigid_overhung_fan(two_stage):
     crit = doc["critical_speeds"]
     for c, estimate in zip(crit[:2], (backward, forward), strict=True):
         assert 0.95 * estimate < c["speed_rad_s"] < estimate
+
+
+def test_readme_whole_rotor_snippet_runs(capsys, monkeypatch):
+    """The README's whole-rotor Python example, as written (run from the repository root)."""
+    import re
+
+    readme = (EXAMPLES.parent / "README.md").read_text()
+    snippet = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S)
+                   if "MountedDisk" in b)
+    monkeypatch.chdir(EXAMPLES.parent)
+    exec(compile(snippet, "README.md", "exec"), {})
+    lines = capsys.readouterr().out.splitlines()
+    assert lines and all(line.split()[1] in ("forward", "backward") for line in lines)

@@ -9,13 +9,19 @@ The physics core reads like the problem::
     sweep = campbell(rotor, speeds_rad_s=range(0, 601, 10))
     sweep.frequency_hz, sweep.whirl, sweep.growth_rate_1_s   # (speeds, modes)
 
+A whole rotor is ``Rotor(shaft=BeamShaft(...), bearings=[Bearing(...)], disks=[
+MountedDisk(station, disk), RigidDisk(...)])`` with the shaft types of
+:mod:`bladeshaft.shaft`.
+
 Layers, each importing only those below it (SI units throughout):
 
 - core: ``symmetry`` (rotations, sector shift, pair rotation, aliasing), ``integrals``
-  (a disk's rotating-frame integrals), ``disk`` (the bladed disk's modal model), ``model``
-  (shaft support, rotor), ``assembly`` (M, C, K and their speed polynomials), ``solve``
-  (complex modes, whirl, stability), ``sweep`` (Campbell and stiffness sweeps, tracking),
-  ``resonance`` (engine-order crossings, interference margins);
+  (a disk's rotating-frame integrals), ``disk`` (the bladed disk's modal model), ``shaft``
+  (beam elements, bearings, rigid disks, shafts as matrices), ``model`` (shaft support,
+  rotor), ``assembly`` (M, C, K and their speed polynomials), ``solve`` (complex modes,
+  whirl, stability), ``sweep`` (Campbell and stiffness sweeps, tracking, critical speed
+  map), ``resonance`` (engine-order crossings, critical speeds, interference margins),
+  ``shapes`` (shaft-line shapes);
 - disk front ends: ``truss`` (lumped trusses), ``fe`` (the built-in FE bladed disk);
 - application: ``io`` (model file, disk.npz, results), ``analysis`` (the main job's steps),
   ``plot`` (every figure), ``cli`` (command line).
@@ -24,19 +30,22 @@ Layers, each importing only those below it (SI units throughout):
 from .assembly import Matrices, assemble
 from .errors import BladeshaftError, BladeshaftWarning, ModelError, SolverError
 from .io import load_disk_npz, load_model, save_disk_npz
-from .model import HUB_DOFS, BladedDisk, Rotor, Shaft
-from .resonance import Resonance, resonances
+from .model import HUB_DOFS, BladedDisk, MountedDisk, Rotor, Shaft
+from .resonance import CriticalSpeed, Resonance, critical_speeds, resonances
 from .solve import ModalSolution, natural_modes
-from .sweep import Sweep, campbell, stiffness_sweep
+from .sweep import CriticalSpeedMap, Sweep, campbell, critical_speed_map, stiffness_sweep
 
 __all__ = [
     "HUB_DOFS",
     "BladedDisk",
     "BladeshaftError",
     "BladeshaftWarning",
+    "CriticalSpeed",
+    "CriticalSpeedMap",
     "Matrices",
     "ModalSolution",
     "ModelError",
+    "MountedDisk",
     "Resonance",
     "Rotor",
     "Shaft",
@@ -44,6 +53,8 @@ __all__ = [
     "Sweep",
     "assemble",
     "campbell",
+    "critical_speed_map",
+    "critical_speeds",
     "load_disk_npz",
     "load_model",
     "natural_modes",
