@@ -43,3 +43,27 @@ def test_sweeps_plot_by_delegation():
     assert "EI [N m$^2$]" in ax.get_xlabel()
     with pytest.raises(TypeError):
         campbell(rotor, [0.0, 1.0]).plot(colour="red")
+
+
+def test_whole_rotor_figures_label_their_axes():
+    import matplotlib.pyplot as plt
+
+    from bladeshaft import Rotor, campbell, critical_speed_map
+    from bladeshaft.shaft import BeamShaft, Bearing, RigidDisk
+    from bladeshaft.shapes import shaft_line_shapes
+
+    shaft = BeamShaft([0.0, 0.4, 0.8, 1.2], 0.08, 0.02, 211e9, 81.2e9, 7810.0)
+    bearings = [Bearing(0, kxx=1e8, kyy=1e8),
+                Bearing(3, kxx=[1e8, 2e8], kyy=1e8, speeds_rad_s=[0.0, 2000.0])]
+    rotor = Rotor(shaft=shaft, bearings=bearings, disks=[RigidDisk(1, 30.0, 0.5, 0.3)])
+    ax = critical_speed_map(rotor, np.geomspace(1e6, 1e10, 5), 2000.0).plot()
+    assert "[N/m]" in ax.get_xlabel() and "[rad/s]" in ax.get_ylabel()
+    sweep = campbell(rotor, [0.0, 500.0, 1000.0])
+    shapes = shaft_line_shapes(rotor, sweep, 2)
+    assert len(shapes) == 4 and all(np.max(np.maximum(abs(s.u), abs(s.v))) == pytest.approx(1)
+                                    for s in shapes)
+    ax = shapes[0].plot()
+    assert ax.get_xlabel() == "axial position Z [m]"
+    with pytest.raises(TypeError):
+        shapes[0].plot(colour="red")
+    plt.close("all")
