@@ -215,8 +215,8 @@ def uncoupled_step(spec) -> UncoupledSweeps:
                          for i, alone in rotor.hub_clamped_disks())
         return UncoupledSweeps(
             per_disk=per_disk, rigid_name=RIGID_DISKS,
-            rigid_disk=None if not per_disk else campbell(rotor.with_rigid_disks(),
-                                                          an.speeds_rad_s, **opts))
+            rigid_disk=None if not per_disk else campbell(
+                rotor.with_rigid_disks(), an.speeds_rad_s, **opts).lowest(an.n_modes))
     if rotor.shaft.is_rigid:
         return UncoupledSweeps()
     flexible, rigid = rotor.uncoupled()
