@@ -190,6 +190,9 @@ class ModalSolution:
 
 def mass_norms2(vectors: np.ndarray, mass: np.ndarray) -> np.ndarray:
     """``x^H M x`` of every column, for one (n, m) or a stack (K, n, m) of vector sets."""
+    if np.iscomplexobj(vectors) and not np.iscomplexobj(mass):  # two real products
+        re, im = vectors.real, vectors.imag
+        return np.sum(re * (mass @ re) + im * (mass @ im), axis=-2)
     return np.sum(vectors.conj() * (mass @ vectors), axis=-2).real
 
 

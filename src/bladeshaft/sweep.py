@@ -191,8 +191,11 @@ def _mac(a: np.ndarray, b: np.ndarray, mass: np.ndarray) -> np.ndarray:
 
 def _resolve_repeated(sol_vectors, eigenvalues, guide, mass):
     """Replace each repeated-eigenvalue block by the guide vectors projected onto it."""
-    vectors = sol_vectors.copy()
     scale = max(float(np.max(np.abs(eigenvalues))), 1.0)
+    close = np.abs(eigenvalues[:, None] - eigenvalues[None, :]) <= REPEATED_TOLERANCE * scale
+    if np.count_nonzero(close) == eigenvalues.size:  # nothing repeated: the usual case
+        return sol_vectors
+    vectors = sol_vectors.copy()
     n = eigenvalues.size
     done = np.zeros(n, dtype=bool)
     for i in range(n):
