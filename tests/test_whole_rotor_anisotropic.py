@@ -2,7 +2,7 @@
 
 As ``test_anisotropic.py`` for the single station. Reference: the rotating-frame equations
 of the same whole rotor, every coordinate rotating with the disks. There the isotropic beam
-shaft and its rigid disk have constant coefficients (``q = R(Omega t) x``, design note,
+shaft and its rigid disk have constant coefficients (``q = R(Omega t) x``, theory note,
 "Whole rotors") and each bladed disk its own rotating-frame matrices
 (:attr:`BladedDisk.integrals`), but a bearing's force ``-K_b q - C_b q'`` becomes
 ``E^T K_b E x + E^T C_b E (x' + Omega J x)`` with ``E = R(Omega t)``: periodic. Integrated

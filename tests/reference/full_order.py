@@ -145,7 +145,7 @@ def whole_rotor_full_order(stages, omega, shaft_mass, shaft_gyroscopic, shaft_st
     The shaft's station coordinates (station-major ``u, v, phi_x, phi_y``, fixed-frame
     matrices ``M_s``, ``G_s`` (velocity term ``omega G_s``), ``K_s`` and stationary damping
     ``C_b``, all isotropic: commuting with ``J``) are rotated with the disks, ``q = R(omega
-    t) x`` (design note, "Whole rotors")::
+    t) x`` (theory note ``docs/theory.md``, "Whole rotors")::
 
         M_s x'' + (omega (2 M_s J + G_s) + C_b) x' + (K_s - omega^2 M_s + omega^2 G_s J
                                                       + omega C_b J) x = 0
