@@ -47,8 +47,8 @@ def analyze(model: str, out_dir: str, overwrite: bool, no_plots: bool, quiet: bo
     result = run(model, out_dir, overwrite=overwrite, plots=not no_plots,
                  log=None if quiet else _stderr, cache_dir=cache_dir, command=command)
     if not quiet:
-        sweep = result.campbell
-        unstable = bool(sweep.unstable.any())
+        sweep = result.reported
+        unstable = bool(result.campbell.unstable.any())  # beyond the reported modes too
         click.echo(f"{sweep.n_modes} modes at {sweep.speed_rad_s.size} speeds, "
                    f"{len(result.resonances)} engine-order resonances"
                    f"{', UNSTABLE modes found' if unstable else ''}; wrote {out_dir}/results.json")
