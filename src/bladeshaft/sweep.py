@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -27,7 +28,11 @@ from .model import BladedDisk, Rotor, Shaft
 from .solve import BatchSolution, forward_fraction, mass_norms2, solve_batch
 
 if TYPE_CHECKING:
+    import pandas
+    import xarray
     from matplotlib.axes import Axes
+
+    from .character import EnergySplit
 
 __all__ = ["Sweep", "campbell", "stiffness_sweep", "track", "modal_convergence",
            "ModalConvergence", "REPEATED_TOLERANCE"]
@@ -38,7 +43,8 @@ REPEATED_TOLERANCE = 1e-7
 
 def _readonly(*arrays):
     for a in arrays:
-        a.setflags(write=False)
+        if a is not None:
+            a.setflags(write=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -66,6 +72,9 @@ class Sweep:
         Tracked eigenvectors (displacement part, unit mass norm).
     frame : str
     coordinates : tuple of str
+    mass : (n_dof, n_dof) array or None
+        The mass matrix the vectors are normalized with (for the energy split of
+        :mod:`bladeshaft.character`; speed-independent in either frame).
     """
 
     parameter: np.ndarray
@@ -78,10 +87,12 @@ class Sweep:
     vectors: np.ndarray
     frame: str
     coordinates: tuple[str, ...]
+    mass: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         _readonly(self.parameter, self.speed_rad_s, self.frequency_hz, self.growth_rate_1_s,
-                  self.forward_fraction, self.growth_rate_tolerance_1_s, self.vectors)
+                  self.forward_fraction, self.growth_rate_tolerance_1_s, self.vectors,
+                  self.mass)
 
     @property
     def whirl(self) -> np.ndarray:
@@ -97,6 +108,41 @@ class Sweep:
     def n_modes(self) -> int:
         """Number of tracked curves."""
         return self.frequency_hz.shape[1]
+
+    @cached_property
+    def energy_split(self) -> EnergySplit:
+        """Kinetic-energy shares of the shaft and of each disk pair, (K, n, G).
+
+        See :func:`bladeshaft.character.energy_split`; needs :attr:`mass`.
+        """
+        from .character import energy_split
+
+        if self.mass is None:
+            raise ModelError("this sweep carries no mass matrix: no energy split")
+        return energy_split(self.vectors, self.mass, self.coordinates)
+
+    @property
+    def shaft_share(self) -> np.ndarray:
+        """(K, n) share of the shaft coordinates in each mode's kinetic energy [-]."""
+        return self.energy_split.shaft_share
+
+    @cached_property
+    def label(self) -> np.ndarray:
+        """(K, n) what each mode is, e.g. ``"disk 2 FW"``, ``"shaft tilt BW"``.
+
+        From the energy split and the whirl (:func:`bladeshaft.character.mode_labels`).
+        """
+        from .character import mode_labels
+
+        out = mode_labels(self.energy_split, self.forward_fraction)
+        out.setflags(write=False)
+        return out
+
+    def curve_labels(self) -> list[str]:
+        """One label per tracked curve, the one it has at most of its points."""
+        from .character import curve_labels
+
+        return curve_labels(self.label)
 
     def ascending(self) -> np.ndarray:
         """(K, n) curve indexes sorted by ascending frequency at each sweep point."""
@@ -122,6 +168,24 @@ class Sweep:
                        forward_fraction=rep(self.forward_fraction),
                        growth_rate_tolerance_1_s=rep(self.growth_rate_tolerance_1_s),
                        vectors=rep(self.vectors))
+
+    def to_xarray(self) -> xarray.Dataset:
+        """The sweep as an :class:`xarray.Dataset` (dims ``speed`` or ``stiffness``, ``mode``).
+
+        See :func:`bladeshaft.io.labelled.sweep_to_xarray`.
+        """
+        from .io.labelled import sweep_to_xarray
+
+        return sweep_to_xarray(self)
+
+    def to_dataframe(self) -> pandas.DataFrame:
+        """The sweep as a tidy :class:`pandas.DataFrame`, one row per point and curve.
+
+        See :func:`bladeshaft.io.labelled.sweep_to_dataframe`.
+        """
+        from .io.labelled import sweep_to_dataframe
+
+        return sweep_to_dataframe(self)
 
     def plot(self, **kwargs) -> Axes:
         """Draw the sweep (keywords pass on to the plotting function).
@@ -225,6 +289,7 @@ def _sweep(sol: BatchSolution, parameter, parameter_name, speeds, mass, frame,
         vectors=tracked,
         frame=frame,
         coordinates=coordinates,
+        mass=np.array(mass, dtype=float),
     )
 
 

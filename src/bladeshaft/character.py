@@ -1,0 +1,178 @@
+"""What a mode is: the split of its kinetic energy between the shaft and each disk pair.
+
+A mode ``x`` (unit mass norm) is split over coordinate groups by the kinetic energy each
+group carries on its own, ``E_g = x_g^H M_gg x_g`` (the diagonal block of the mass matrix
+``M`` for the group's coordinates; the cross blocks, which couple a hub motion with the
+disk modes, are left out of every group, and the shares are normalized to sum to 1):
+
+``"shaft translation"``
+    the hub translations ``u, v`` (the disk moving as a rigid body with the shaft tip);
+``"shaft tilt"``
+    the hub tilts ``phi_x, phi_y``;
+``"disk n"``
+    the n-th ND = 1 pair ``qc_n, qs_n`` (family n of the disk's hub-fixed modes).
+
+The **label** of a mode names the group with the largest share, the shaft counting as
+one (translation and tilt together, named by the larger) against each disk pair, a
+strong second group after a ``+`` (:func:`mode_labels`), and the whirl: ``"disk 2 FW"``,
+``"shaft tilt BW"``, ``"shaft tilt + disk 4 FW"`` (``FW`` when ``forward_fraction >=
+0.5``, the convention of :attr:`bladeshaft.sweep.Sweep.whirl`). The shaft share
+``E_shaft / E_total`` is reported beside the label.
+"""
+
+from __future__ import annotations
+
+import re
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .disk import HUB_DOFS
+
+__all__ = ["EnergySplit", "energy_split", "mode_labels", "curve_labels", "SHAFT_GROUPS",
+           "MIXED_RATIO"]
+
+SHAFT_GROUPS = ("shaft translation", "shaft tilt")
+"""Names of the two shaft groups, in the order of :attr:`EnergySplit.groups`."""
+
+MIXED_RATIO = 0.5
+"""A label names a second candidate when its share is at least this fraction of the
+first's (:func:`mode_labels`)."""
+
+_PAIR = re.compile(r"^q[cs]_(\d+)$")
+
+
+def _groups(coordinates: Sequence[str]) -> dict[str, list[int]]:
+    """Coordinate indexes of each group, shaft groups first, then the pairs in order."""
+    groups: dict[str, list[int]] = {name: [] for name in SHAFT_GROUPS}
+    pairs: dict[int, list[int]] = {}
+    for i, name in enumerate(coordinates):
+        match = _PAIR.match(name)
+        if match:
+            pairs.setdefault(int(match.group(1)), []).append(i)
+        elif name in HUB_DOFS[:2]:
+            groups["shaft translation"].append(i)
+        elif name in HUB_DOFS[2:]:
+            groups["shaft tilt"].append(i)
+        else:
+            raise ValueError(f"coordinate {name!r} belongs to no energy group (expected "
+                             f"{HUB_DOFS} or qc_n / qs_n)")
+    groups.update({f"disk {n}": idx for n, idx in sorted(pairs.items())})
+    return {name: idx for name, idx in groups.items() if idx}
+
+
+@dataclass(frozen=True, eq=False)
+class EnergySplit:
+    """Kinetic-energy shares of the coordinate groups of every mode (module docstring).
+
+    Attributes
+    ----------
+    groups : tuple of str
+        ``"shaft translation"``, ``"shaft tilt"`` (when the rotor has shaft coordinates),
+        then ``"disk 1"``, ``"disk 2"``, ...
+    share : (..., n, G) array
+        Share of each group in each mode's kinetic energy [-]; sums to 1 over ``G``.
+    """
+
+    groups: tuple[str, ...]
+    share: np.ndarray
+
+    def __post_init__(self) -> None:
+        self.share.setflags(write=False)
+
+    @property
+    def shaft_share(self) -> np.ndarray:
+        """(..., n) share of the shaft groups together (0 on a rigid shaft) [-]."""
+        idx = [g for g, name in enumerate(self.groups) if name in SHAFT_GROUPS]
+        return self.share[..., idx].sum(axis=-1)
+
+
+def energy_split(vectors: np.ndarray, mass: np.ndarray,
+                 coordinates: Sequence[str]) -> EnergySplit:
+    """Energy shares of the modes ``vectors`` over the groups of ``coordinates``.
+
+    Parameters
+    ----------
+    vectors : (n_dof, n) or (K, n_dof, n) complex array
+        Mode shapes (displacement part), any normalization.
+    mass : (n_dof, n_dof) array
+        The mass matrix of the coordinates.
+    coordinates : sequence of str
+        Names of the coordinates in matrix order (``u, v, phi_x, phi_y, qc_1, qs_1, ...``).
+
+    Returns
+    -------
+    EnergySplit
+    """
+    vectors = np.asarray(vectors)
+    groups = _groups(coordinates)
+    energies = []
+    for idx in groups.values():
+        block = np.asarray(mass)[np.ix_(idx, idx)]
+        xg = vectors[..., idx, :]
+        energies.append(np.einsum("...aj,ab,...bj->...j", xg.conj(), block, xg).real)
+    energy = np.stack(energies, axis=-1)
+    total = energy.sum(axis=-1, keepdims=True)
+    share = np.divide(energy, total, out=np.zeros_like(energy), where=total > 0)
+    return EnergySplit(groups=tuple(groups), share=share)
+
+
+def mode_labels(split: EnergySplit, forward_fraction: np.ndarray) -> np.ndarray:
+    """Label of every mode, e.g. ``"disk 2 FW"`` or ``"shaft tilt + disk 4 BW"``.
+
+    The candidates are the shaft (both shaft groups together, named by the larger of
+    them) and each disk pair. The label names the candidate with the largest share and,
+    when the next one has at least :data:`MIXED_RATIO` of that share, the next one too
+    (``"A + B"``, larger first), then the whirl.
+
+    Parameters
+    ----------
+    split : EnergySplit
+        The modes' energy shares, shape ``(..., n, G)``.
+    forward_fraction : (..., n) array
+        Forward-whirl share of each mode.
+
+    Returns
+    -------
+    (..., n) array of str
+    """
+    share = split.share
+    shaft = [g for g, name in enumerate(split.groups) if name in SHAFT_GROUPS]
+    disk = [g for g, name in enumerate(split.groups) if name not in SHAFT_GROUPS]
+    whirl = np.where(np.asarray(forward_fraction) >= 0.5, "FW", "BW")
+    flat = share.reshape(-1, share.shape[-1])
+    out = []
+    for row, w in zip(flat, whirl.reshape(-1), strict=True):
+        candidates = [(float(row[g]), split.groups[g]) for g in disk]
+        if shaft:
+            sub = max(shaft, key=lambda g: row[g])
+            candidates.append((float(row[shaft].sum()), split.groups[sub]))
+        candidates.sort(key=lambda c: -c[0])
+        name = candidates[0][1]
+        if len(candidates) > 1 and candidates[1][0] >= MIXED_RATIO * candidates[0][0]:
+            name = f"{name} + {candidates[1][1]}"
+        out.append(f"{name} {w}")
+    return np.array(out, dtype=str).reshape(share.shape[:-1])
+
+
+def curve_labels(labels: np.ndarray) -> list[str]:
+    """One label per tracked curve: the one it carries at most of its points.
+
+    Parameters
+    ----------
+    labels : (K, n) array of str
+        Per-point labels of a sweep (column = tracked curve).
+
+    Returns
+    -------
+    list of str
+        Ties go to the label met first along the curve.
+    """
+    out = []
+    for column in np.asarray(labels).T:
+        counts = Counter(column.tolist())
+        top = max(counts.values())
+        out.append(next(label for label in column.tolist() if counts[label] == top))
+    return out
