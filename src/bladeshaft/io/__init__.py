@@ -6,6 +6,7 @@ from .model_file import (
     ConvergenceSpec,
     InterferenceSpec,
     ModelFile,
+    ModeShapesSpec,
     StiffnessSweepSpec,
     load_model,
 )
@@ -16,6 +17,7 @@ __all__ = [
     "ConvergenceSpec",
     "InterferenceSpec",
     "ModelFile",
+    "ModeShapesSpec",
     "StiffnessSweepSpec",
     "load_disk_npz",
     "load_model",

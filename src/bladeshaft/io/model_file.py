@@ -22,12 +22,15 @@
 
     [analysis]
     speeds_rad_s = [0.0, 100.0, 200.0]   # or {start = 0.0, stop = 600.0, num = 61}
+                                # or speeds_rpm = [...] (exactly one of the two; so for
+                                # every speed list and range below: *_rad_s or *_rpm)
     frame = "fixed"             # or "rotating" (rigid shaft only)
     coriolis = true
     centrifugal_stiffening = true
     stiffening_source = "auto"  # "auto" | "strips" | "geometric_stiffness" | "none"
     engine_orders = 6           # resonances with k * Omega for k = 1..6 (or a list)
     operating_range_rad_s = [300.0, 500.0]   # optional: shaded, resonances in it flagged
+    max_frequency_hz = 400.0    # optional: top of the frequency axis of every figure
 
     [stiffness_sweep]           # optional: frequencies against shaft stiffness
     speeds_rad_s = [0.0, 400.0]
@@ -44,6 +47,11 @@
     [interference]              # optional, FE disks: ZZENF diagram of every nodal diameter
     speeds_rad_s = [0.0, 400.0] # rotating frame, hub clamped, prestress, no Coriolis
     n_modes = 4                 # mode families per nodal diameter
+
+    [mode_shapes]               # optional: coupled mode shapes for ParaView (VTU, PVD)
+    speeds_rad_s = [400.0]      # speeds of the Campbell sweep (analysis.speeds_*)
+    modes = [1, 2, 3]           # tracked curves (the "mode" of campbell.csv and figures)
+    frames = 24                 # frames per whirl period of the animation (0: none)
 """
 
 from __future__ import annotations
@@ -63,19 +71,25 @@ from ..model import SHAFT_KINDS, BladedDisk, Rotor, Shaft
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
-__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec", "ModelFile",
-           "load_model"]
+__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec",
+           "ModeShapesSpec", "ModelFile", "load_model"]
 
 _SECTIONS = {
     "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance", "import"},
     "shaft": {"kind", "EI", "length", "stiffness", "damping", "mass_kg",
               "diametral_inertia_kg_m2", "polar_inertia_kg_m2"},
-    "analysis": {"speeds_rad_s", "frame", "coriolis", "centrifugal_stiffening",
-                 "stiffening_source", "engine_orders", "operating_range_rad_s"},
-    "stiffness_sweep": {"speeds_rad_s", "scale", "n_modes", "coriolis"},
-    "convergence": {"speed_rad_s", "strips"},
-    "interference": {"speeds_rad_s", "n_modes"},
+    "analysis": {"speeds_rad_s", "speeds_rpm", "frame", "coriolis", "centrifugal_stiffening",
+                 "stiffening_source", "engine_orders", "operating_range_rad_s",
+                 "operating_range_rpm", "max_frequency_hz"},
+    "stiffness_sweep": {"speeds_rad_s", "speeds_rpm", "scale", "n_modes", "coriolis"},
+    "convergence": {"speed_rad_s", "speed_rpm", "strips"},
+    "interference": {"speeds_rad_s", "speeds_rpm", "n_modes"},
+    "mode_shapes": {"speeds_rad_s", "speeds_rpm", "modes", "frames"},
 }
+RAD_S_PER_RPM = np.pi / 30.0
+"""1 rpm in rad/s: ``*_rpm`` keys are converted with it on reading."""
+MAX_FRAMES = 360
+"""Most frames per whirl period of a mode-shape animation."""
 _REQUIRED_SECTIONS = ("disk", "shaft", "analysis")
 _SHAFT_INERTIA = ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2")
 _SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", *_SHAFT_INERTIA},
@@ -94,6 +108,7 @@ class Analysis:
     stiffening_source: str = "auto"
     engine_orders: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     operating_range_rad_s: tuple[float, float] | None = None
+    max_frequency_hz: float | None = None
 
     @property
     def assembly_options(self) -> dict:
@@ -129,6 +144,25 @@ class InterferenceSpec:
     n_modes: int
 
 
+@dataclass(frozen=True)
+class ModeShapesSpec:
+    """The ``[mode_shapes]`` section: coupled mode shapes written for ParaView.
+
+    Attributes
+    ----------
+    speeds_rad_s : tuple of float
+        Speeds of the Campbell sweep at which the modes are written [rad/s].
+    modes : tuple of int
+        Tracked-curve numbers (1-based, the ``mode`` of ``campbell.csv``).
+    frames : int
+        Frames of the animation over one whirl period (0: the complex mode only).
+    """
+
+    speeds_rad_s: tuple[float, ...]
+    modes: tuple[int, ...]
+    frames: int = 24
+
+
 @dataclass(frozen=True, eq=False)
 class ModelFile:
     """A loaded model file: the rotor and what to compute."""
@@ -140,6 +174,7 @@ class ModelFile:
     convergence: ConvergenceSpec | None = None
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
+    mode_shapes: ModeShapesSpec | None = None
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -175,6 +210,20 @@ def _values(value, name: str, *, log: bool) -> np.ndarray:
     if len(value) > MAX_SWEEP_POINTS:
         raise ModelError(f"{name} lists {len(value)} values; at most {MAX_SWEEP_POINTS}")
     return np.array([as_float(v, name=f"{name}[{i}]") for i, v in enumerate(value)])
+
+
+def _speeds(table: dict, section: str, *, key: str = "speeds", required: bool = True):
+    """``KEY_rad_s`` or ``KEY_rpm`` (exactly one) of ``table`` in rad/s, or ``None``."""
+    rad, rpm = f"{key}_rad_s", f"{key}_rpm"
+    given = [k for k in (rad, rpm) if k in table]
+    if len(given) == 2:
+        raise ModelError(f"give {section}.{rad} or {section}.{rpm}, not both")
+    if not given:
+        if required:
+            raise ModelError(f"{section}.{rad} (or {section}.{rpm}) is required")
+        return None
+    values = _values(table[given[0]], f"{section}.{given[0]}", log=False)
+    return values * RAD_S_PER_RPM if given[0] == rpm else values
 
 
 def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> tuple[int, ...]:
@@ -268,24 +317,30 @@ def _engine_orders(value) -> tuple[int, ...]:
                                  maximum=MAX_ENGINE_ORDERS) + 1))
 
 
-def _operating_range(value) -> tuple[float, float] | None:
-    if value is None:
+def _operating_range(table: dict) -> tuple[float, float] | None:
+    keys = [k for k in ("operating_range_rad_s", "operating_range_rpm") if k in table]
+    if not keys:
         return None
+    if len(keys) == 2:
+        raise ModelError("give analysis.operating_range_rad_s or analysis.operating_range_rpm, "
+                         "not both")
+    key, value = keys[0], table[keys[0]]
     if not isinstance(value, list) or len(value) != 2:
-        raise ModelError(f"analysis.operating_range_rad_s must be [low, high]; got {value!r}")
-    low, high = (as_float(v, name="analysis.operating_range_rad_s", nonnegative=True)
-                 for v in value)
+        raise ModelError(f"analysis.{key} must be [low, high]; got {value!r}")
+    low, high = (as_float(v, name=f"analysis.{key}", nonnegative=True) for v in value)
     if not low < high:
-        raise ModelError(f"analysis.operating_range_rad_s must be [low, high] with "
-                         f"0 <= low < high; got {value!r}")
+        raise ModelError(f"analysis.{key} must be [low, high] with 0 <= low < high; got "
+                         f"{value!r}")
+    if key.endswith("_rpm"):
+        low, high = low * RAD_S_PER_RPM, high * RAD_S_PER_RPM
     return low, high
 
 
 def _analysis(table, rotor: Rotor) -> Analysis:
     """``[analysis]``: the Campbell sweep, the physics switches and the resonances."""
+    cap = table.get("max_frequency_hz")
     analysis = Analysis(
-        speeds_rad_s=_values(_required(table, "speeds_rad_s", "analysis"),
-                             "analysis.speeds_rad_s", log=False),
+        speeds_rad_s=_speeds(table, "analysis"),
         frame=as_choice(table.get("frame", "fixed"), name="analysis.frame", choices=FRAMES),
         coriolis=as_bool(table.get("coriolis", True), name="analysis.coriolis"),
         centrifugal_stiffening=as_bool(table.get("centrifugal_stiffening", True),
@@ -294,7 +349,9 @@ def _analysis(table, rotor: Rotor) -> Analysis:
                                     name="analysis.stiffening_source",
                                     choices=STIFFENING_SOURCES),
         engine_orders=_engine_orders(table.get("engine_orders", 6)),
-        operating_range_rad_s=_operating_range(table.get("operating_range_rad_s")),
+        operating_range_rad_s=_operating_range(table),
+        max_frequency_hz=None if cap is None else as_float(cap, name="analysis.max_frequency_hz",
+                                                           positive=True),
     )
     if analysis.frame == "rotating" and not rotor.shaft.is_rigid:
         raise ModelError("analysis.frame = 'rotating' needs shaft.kind = 'rigid'")
@@ -306,8 +363,7 @@ def _stiffness_sweep(table, rotor: Rotor, analysis: Analysis) -> StiffnessSweepS
     if rotor.shaft.is_rigid:
         raise ModelError("[stiffness_sweep] needs a flexible shaft (kind 'cantilever' or "
                          "'matrix')")
-    speeds = _values(_required(table, "speeds_rad_s", "stiffness_sweep"),
-                     "stiffness_sweep.speeds_rad_s", log=False)
+    speeds = _speeds(table, "stiffness_sweep")
     scale = _values(_required(table, "scale", "stiffness_sweep"), "stiffness_sweep.scale",
                     log=True)
     if np.any(scale <= 0):
@@ -326,8 +382,12 @@ def _convergence(table, rotor: Rotor, fe_params) -> ConvergenceSpec:
     """``[convergence]``: rotating frequencies against pairs kept, and strip breakdowns."""
     if rotor.disk.n_modes == 0:
         raise ModelError("[convergence] needs a disk with modes")
-    speed = as_float(_required(table, "speed_rad_s", "convergence"),
-                     name="convergence.speed_rad_s", nonnegative=True)
+    keys = [k for k in ("speed_rad_s", "speed_rpm") if k in table]
+    if len(keys) != 1:
+        raise ModelError("give convergence.speed_rad_s or convergence.speed_rpm (exactly one)")
+    speed = as_float(table[keys[0]], name=f"convergence.{keys[0]}", nonnegative=True)
+    if keys[0] == "speed_rpm":
+        speed *= RAD_S_PER_RPM
     strips = table.get("strips", [])
     if not isinstance(strips, list) or not all(isinstance(c, list) and len(c) == 2
                                                for c in strips):
@@ -346,10 +406,36 @@ def _interference(table, fe_params) -> InterferenceSpec:
     if fe_params is None:
         raise ModelError("[interference] needs the built-in FE disk (disk.generator = "
                          "'fe'): it solves every nodal diameter, not only ND = 1")
-    speeds = _values(_required(table, "speeds_rad_s", "interference"),
-                     "interference.speeds_rad_s", log=False)
+    speeds = _speeds(table, "interference")
     n = as_int(table.get("n_modes", 4), name="interference.n_modes", minimum=1)
     return InterferenceSpec(tuple(float(v) for v in speeds), n)
+
+
+def _mode_shapes(table, rotor: Rotor, analysis: Analysis) -> ModeShapesSpec:
+    """``[mode_shapes]``: coupled modes at speeds of the Campbell sweep, for ParaView."""
+    speeds = _speeds(table, "mode_shapes")
+    campbell_speeds = analysis.speeds_rad_s
+    tolerance = 1e-9 * max(float(np.max(np.abs(campbell_speeds))), 1.0)
+    picked = []
+    for i, speed in enumerate(speeds):
+        distance = np.abs(campbell_speeds - speed)
+        k = int(np.argmin(distance))
+        if distance[k] > tolerance:
+            near = np.sort(campbell_speeds[np.argsort(distance)[:2]])
+            raise ModelError(f"mode_shapes speed {i + 1} ({speed:g} rad/s) is not a speed of "
+                             "the Campbell sweep (analysis.speeds_*); the nearest are "
+                             f"{', '.join(f'{v:g}' for v in near)} rad/s")
+        picked.append(float(campbell_speeds[k]))
+    n_curves = 2 * rotor.disk.n_modes + (0 if rotor.shaft.is_rigid else 4)
+    if "modes" not in table:
+        raise ModelError(f"mode_shapes.modes is required: a list of tracked-curve numbers "
+                         f"1 ... {n_curves}")
+    modes = _int_list(table["modes"], "mode_shapes.modes", minimum=1, maximum=n_curves)
+    if not modes:
+        raise ModelError("mode_shapes.modes must list at least one mode")
+    frames = as_int(table.get("frames", 24), name="mode_shapes.frames", minimum=0,
+                    maximum=MAX_FRAMES)
+    return ModeShapesSpec(tuple(dict.fromkeys(picked)), tuple(dict.fromkeys(modes)), frames)
 
 
 def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
@@ -410,4 +496,6 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         interference=(_interference(doc["interference"], fe_params)
                       if "interference" in doc else None),
         fe_params=fe_params,
+        mode_shapes=(_mode_shapes(doc["mode_shapes"], rotor, analysis)
+                     if "mode_shapes" in doc else None),
     )
