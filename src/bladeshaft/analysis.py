@@ -12,15 +12,24 @@
     interference_step    InterferenceDiagram   every nodal diameter (ZZENF), and margins
 
 and returns an :class:`AnalysisResult`; :func:`analyze` writes it to a folder:
-:mod:`bladeshaft.io.results` serializes it, :mod:`bladeshaft.plot` draws it. This is the
-application layer; the physics core knows nothing of it.
+:mod:`bladeshaft.io.results` serializes it (``results.json``, ``resonances.csv``), with
+:mod:`bladeshaft.io.labelled` (``campbell.nc``, ``campbell.csv``); :mod:`bladeshaft.plot`
+draws it; :mod:`bladeshaft.io.vtk` writes the ``[mode_shapes]`` for ParaView and
+:mod:`bladeshaft.report` the self-contained ``report.html``. This is the application
+layer; the physics core knows nothing of it.
+
+Progress: every step takes an optional ``progress(done, total)`` callback (the core's
+sweeps and the FE solves call it); :func:`run` and :func:`analyze` take one
+``progress(stage, done, total)`` and hand each step its stage name (:data:`STAGES`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Callable
+import warnings
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,9 +40,43 @@ from .resonance import InterferenceMargin, Resonance, interference_margins, reso
 from .sweep import ModalConvergence, Sweep, campbell, modal_convergence, stiffness_sweep
 
 __all__ = ["AnalysisResult", "StiffnessCase", "StripConvergence", "UncoupledSweeps", "analyze",
-           "run"]
+           "run", "STAGES"]
 
 Log = Callable[[str], None]
+Progress = Callable[[str, int, int], None]
+"""``progress(stage, done, total)``: ``done`` of ``total`` units of the named stage."""
+StepProgress = Callable[[int, int], None]
+
+STAGES = ("FE disk", "Campbell sweep", "uncoupled sweeps", "interference",
+          "stiffness sweeps", "convergence", "strip breakdowns", "figures", "mode shapes",
+          "report")
+"""Stage names passed to a :data:`Progress` callback, in the order they run."""
+
+
+def _stage(progress: Progress | None, name: str) -> StepProgress | None:
+    """The step callback of one stage: announces the stage (0 done), then forwards."""
+    if progress is None:
+        return None
+
+    def report(done: int, total: int) -> None:
+        progress(name, done, total)
+
+    return report
+
+
+def _counted(progress: StepProgress | None, total: int):
+    """A ``tick()`` that reports one more unit of ``total`` (announcing 0 first)."""
+    done = 0
+    if progress is not None:
+        progress(0, total)
+
+    def tick() -> None:
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(done, total)
+
+    return tick
 
 FLEXIBLE_DISK = "flexible disk, rigid shaft"
 RIGID_DISK = "rigid disk, flexible shaft"
@@ -136,21 +179,27 @@ class AnalysisResult:
     margins: tuple[InterferenceMargin, ...] = ()
 
 
-def campbell_step(spec) -> Sweep:
+def campbell_step(spec, *, progress: StepProgress | None = None) -> Sweep:
     """The coupled Campbell sweep of the model file."""
-    return campbell(spec.rotor, spec.analysis.speeds_rad_s, **spec.analysis.assembly_options)
+    if progress is not None:
+        progress(0, len(spec.analysis.speeds_rad_s))
+    return campbell(spec.rotor, spec.analysis.speeds_rad_s, progress=progress,
+                    **spec.analysis.assembly_options)
 
 
-def uncoupled_step(spec) -> UncoupledSweeps:
+def uncoupled_step(spec, *, progress: StepProgress | None = None) -> UncoupledSweeps:
     """The uncoupled sweeps, in the fixed frame on a flexible shaft only."""
     rotor, an = spec.rotor, spec.analysis
     if an.frame != "fixed" or rotor.shaft.is_rigid:
         return UncoupledSweeps()
     flexible, rigid = rotor.uncoupled()
     opts = an.assembly_options
-    return UncoupledSweeps(
-        flexible_disk=None if flexible is None else campbell(flexible, an.speeds_rad_s, **opts),
-        rigid_disk=campbell(rigid, an.speeds_rad_s, **opts))
+    tick = _counted(progress, 2)
+    flexible_sweep = None if flexible is None else campbell(flexible, an.speeds_rad_s, **opts)
+    tick()
+    rigid_sweep = campbell(rigid, an.speeds_rad_s, **opts)
+    tick()
+    return UncoupledSweeps(flexible_disk=flexible_sweep, rigid_disk=rigid_sweep)
 
 
 def stiffness_case(rotor: Rotor, scale: np.ndarray, speed_rad_s: float, n_modes: int,
@@ -169,61 +218,75 @@ def stiffness_case(rotor: Rotor, scale: np.ndarray, speed_rad_s: float, n_modes:
             rigid_disk=stiffness_sweep(rigid, scale, speed_rad_s, **options)))
 
 
-def stiffness_step(spec) -> tuple[StiffnessCase, ...]:
+def stiffness_step(spec, *, progress: StepProgress | None = None) -> tuple[StiffnessCase, ...]:
     """Every case of ``[stiffness_sweep]``: speeds x pair counts x Coriolis switch."""
     st, an = spec.stiffness_sweep, spec.analysis
     if st is None:
         return ()
+    todo = [(speed, n_modes, coriolis) for speed in st.speeds_rad_s for n_modes in st.n_modes
+            for coriolis in st.coriolis
+            # at rest the Coriolis switch changes nothing
+            if not (speed == 0.0 and coriolis != an.coriolis and an.coriolis in st.coriolis)]
+    tick = _counted(progress, len(todo))
     cases = []
-    for speed in st.speeds_rad_s:
-        for n_modes in st.n_modes:
-            for coriolis in st.coriolis:
-                if speed == 0.0 and coriolis != an.coriolis and an.coriolis in st.coriolis:
-                    continue  # at rest the Coriolis switch changes nothing
-                cases.append(stiffness_case(spec.rotor, st.scale, speed, n_modes,
-                                            {**an.assembly_options, "coriolis": coriolis}))
+    for speed, n_modes, coriolis in todo:
+        cases.append(stiffness_case(spec.rotor, st.scale, speed, n_modes,
+                                    {**an.assembly_options, "coriolis": coriolis}))
+        tick()
     return tuple(cases)
 
 
-def convergence_step(spec) -> tuple[ModalConvergence, ...]:
+def convergence_step(spec, *, progress: StepProgress | None = None
+                     ) -> tuple[ModalConvergence, ...]:
     """Rotating frequencies against pairs kept, with each stiffening source of the disk."""
     if spec.convergence is None:
         return ()
     ints = spec.rotor.disk.integrals
     sources = [s for s, m in (("geometric_stiffness", ints.geometric),
                               ("strips", ints.strips)) if m is not None] or ["none"]
-    return tuple(modal_convergence(spec.rotor.disk, spec.convergence.speed_rad_s,
-                                   coriolis=spec.analysis.coriolis, stiffening_source=source)
-                 for source in sources)
+    tick = _counted(progress, len(sources))
+    out = []
+    for source in sources:
+        out.append(modal_convergence(spec.rotor.disk, spec.convergence.speed_rad_s,
+                                     coriolis=spec.analysis.coriolis, stiffening_source=source))
+        tick()
+    return tuple(out)
 
 
-def strip_step(spec) -> StripConvergence | None:
+def strip_step(spec, *, progress: StepProgress | None = None) -> StripConvergence | None:
     """Rotating frequencies against coarse strip breakdowns of the FE blades."""
     if spec.convergence is None or not spec.convergence.strips:
         return None
     from . import fe
 
     conv = spec.convergence
+    tick = _counted(progress, len(conv.strips) + 1)
+    breakdowns = fe.strip_breakdowns(spec.fe_params, conv.strips)
+    tick()
     rows = []
-    for breakdown in fe.strip_breakdowns(spec.fe_params, conv.strips):
+    for breakdown in breakdowns:
         coarse = dataclasses.replace(spec.rotor.disk, **breakdown)
         rows.append(modal_convergence(coarse, conv.speed_rad_s, coriolis=spec.analysis.coriolis,
                                       stiffening_source="strips").frequency_hz[-1])
+        tick()
     return StripConvergence(speed_rad_s=conv.speed_rad_s, counts=conv.strips,
                             frequency_hz=np.array(rows))
 
 
-def interference_step(spec, log: Log | None = None):
+def interference_step(spec, log: Log | None = None, *, progress: StepProgress | None = None):
     """The ZZENF data of every nodal diameter and the engine-order margins."""
     if spec.interference is None:
         return None, ()
     from . import fe
 
     it = spec.interference
-    if log is not None:
+    if log is not None and progress is None:
         log(f"interference: every nodal diameter at {len(it.speeds_rad_s)} speed(s) "
             "(FE sector solves) ...")
-    diagram = fe.nodal_diameter_campbell(spec.fe_params, it.speeds_rad_s, it.n_modes)
+    if progress is not None:
+        progress(0, 1 + (spec.fe_params.n_blades // 2 + 1) * len(it.speeds_rad_s))
+    diagram = fe.nodal_diameter_campbell(spec.fe_params, it.speeds_rad_s, it.n_modes,
+                                         progress=progress)
     margins = tuple(
         m for i, speed in enumerate(diagram.speeds_rad_s) if speed > 0
         for m in interference_margins(diagram.frequency_hz[i], diagram.nodal_diameters,
@@ -232,42 +295,75 @@ def interference_step(spec, log: Log | None = None):
     return diagram, margins
 
 
-def run(spec, *, log: Log | None = None) -> AnalysisResult:
-    """Every step the model file asks for (module docstring), timed in ``log``."""
-    def step(label: str, fn, *args):
+def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> AnalysisResult:
+    """Every step the model file asks for (module docstring), timed in ``log``.
+
+    Parameters
+    ----------
+    spec : bladeshaft.io.ModelFile
+    log : callable, optional
+        Receives the duration of each step longer than a second.
+    progress : callable, optional
+        ``progress(stage, done, total)`` through every step (:data:`STAGES`).
+    """
+    def step(label: str, stage: str, fn, *args):
         start = time.perf_counter()
-        out = fn(*args)
+        out = fn(*args, progress=_stage(progress, stage))
         if log is not None and time.perf_counter() - start > 1.0:
             log(f"  {label}: {time.perf_counter() - start:.1f} s")
         return out
 
-    coupled = step("campbell", campbell_step, spec)
-    uncoupled = step("uncoupled", uncoupled_step, spec)
-    diagram, margins = step("interference", interference_step, spec, log)
+    coupled = step("campbell", "Campbell sweep", campbell_step, spec)
+    uncoupled = step("uncoupled", "uncoupled sweeps", uncoupled_step, spec)
+    diagram, margins = step("interference", "interference", interference_step, spec, log)
     return AnalysisResult(
         spec=spec,
         campbell=coupled,
         uncoupled=uncoupled,
         resonances=tuple(resonances(coupled, spec.analysis.engine_orders)),
-        stiffness_cases=step("stiffness sweeps", stiffness_step, spec),
-        convergence=step("convergence in pairs", convergence_step, spec),
-        strip_convergence=step("convergence in strips", strip_step, spec),
+        stiffness_cases=step("stiffness sweeps", "stiffness sweeps", stiffness_step, spec),
+        convergence=step("convergence in pairs", "convergence", convergence_step, spec),
+        strip_convergence=step("convergence in strips", "strip breakdowns", strip_step, spec),
         interference=diagram,
         margins=margins,
     )
 
 
+@contextmanager
+def recorded_warnings() -> Iterator[list[str]]:
+    """Record every warning shown while the block runs (still shown as before).
+
+    Yields the list the messages are appended to (``"Category: message"``); the warning
+    filters apply as usual (an error filter still raises).
+    """
+    caught: list[str] = []
+    previous = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        caught.append(f"{category.__name__}: {message}")
+        previous(message, category, filename, lineno, file, line)
+
+    warnings.showwarning = show
+    try:
+        yield caught
+    finally:
+        warnings.showwarning = previous
+
+
 def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool = True,
             log: Log | None = None, cache_dir: str | Path | None = None,
-            command: str | None = None) -> AnalysisResult:
+            command: str | None = None, progress: Progress | None = None) -> AnalysisResult:
     """Run everything the model file asks for and write it to ``out_dir``.
 
-    Writes ``results.json`` and ``resonances.csv``, and with ``plots`` ``campbell.png``,
+    Writes ``results.json``, ``resonances.csv``, ``campbell.nc``, ``campbell.csv`` and
+    ``report.html``; with ``plots`` the figures ``campbell.png``,
     ``stiffness_<speed>rad_s_b<n>[_no_coriolis].png``, ``convergence_modes.png``,
-    ``convergence_strips.png`` and ``interference_<speed>rad_s.png``. The folder is written
-    whole or not at all (:class:`bladeshaft.io.output.OutputFolder`): checked before any
-    work, locked against a concurrent run, built beside the target and renamed into place
-    at the end; ``results.json`` records ``status = "complete"`` and the run's provenance.
+    ``convergence_strips.png`` and ``interference_<speed>rad_s.png``; with a
+    ``[mode_shapes]`` table the folder ``mode_shapes/`` (VTU and PVD files for
+    ParaView). The folder is written whole or not at all
+    (:class:`bladeshaft.io.output.OutputFolder`): checked before any work, locked against
+    a concurrent run, built beside the target and renamed into place at the end;
+    ``results.json`` records ``status = "complete"`` and the run's provenance.
 
     Parameters
     ----------
@@ -278,13 +374,15 @@ def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool 
     overwrite : bool
         Replace an existing folder of bladeshaft outputs.
     plots : bool
-        Write the figures.
+        Write the figures (the report then shows only its own Campbell diagram).
     log : callable, optional
         Receives progress messages; ``None`` is silent.
     cache_dir : str or Path, optional
         FE disk cache folder (see :func:`bladeshaft.io.load_model`).
     command : str, optional
         The command line, recorded in the provenance.
+    progress : callable, optional
+        ``progress(stage, done, total)`` through every stage (:data:`STAGES`).
 
     Raises
     ------
@@ -293,18 +391,31 @@ def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool 
     """
     from .io import ModelFile, load_model, write_analysis
     from .io.output import OutputFolder
+    from .report import write_report
 
-    with OutputFolder(out_dir, overwrite=overwrite) as folder:
-        spec = model if isinstance(model, ModelFile) else load_model(model, log=log,
-                                                                       cache_dir=cache_dir)
-        result = run(spec, log=log)
-        write_analysis(folder.path, result, command=command)
+    with OutputFolder(out_dir, overwrite=overwrite) as folder, recorded_warnings() as caught:
+        spec = model if isinstance(model, ModelFile) else load_model(
+            model, log=log, cache_dir=cache_dir, progress=_stage(progress, "FE disk"))
+        result = run(spec, log=log, progress=progress)
+        document = write_analysis(folder.path, result, command=command)
+        figures = []
         if plots:
             from .plot import save_main_job_figures
 
             start = time.perf_counter()
-            save_main_job_figures(result, folder.path)
+            figures = save_main_job_figures(result, folder.path,
+                                            progress=_stage(progress, "figures"))
             if log is not None and time.perf_counter() - start > 1.0:
                 log(f"  figures: {time.perf_counter() - start:.1f} s")
+        mode_files = []
+        if spec.mode_shapes is not None:
+            from .io.vtk import write_mode_shapes
+
+            mode_files = write_mode_shapes(folder.path, result,
+                                           progress=_stage(progress, "mode shapes"))
+        tick = _counted(_stage(progress, "report"), 1)
+        write_report(folder.path / "report.html", result, document, figures=figures,
+                     mode_shape_files=mode_files, warnings=caught)
+        tick()
         folder.commit()
     return result

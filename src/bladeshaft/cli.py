@@ -5,13 +5,20 @@ input and a non-zero exit status, never a traceback: bad input and numerical fai
 (:class:`~bladeshaft.errors.BladeshaftError`), an output folder that cannot be written,
 other operating-system errors (a full disk, a file that vanished), running out of memory;
 Ctrl-C stops cleanly with status 130 and leaves the previous results untouched. Warnings
-are shown as one-line ``warning:`` messages.
+are shown as one-line ``warning:`` messages (also with ``--quiet``).
+
+Progress: a bar (tqdm, on standard error when it is a terminal) for every stage that
+lasts more than a second (FE build, sweeps, interference solves, figures, mode shapes),
+and a closing line with what was written and the total time; ``--quiet`` silences all of
+it. The bars live here: the library only calls a ``progress(stage, done, total)``.
 """
 
 from __future__ import annotations
 
 import sys
+import time
 import warnings
+from pathlib import Path
 
 import click
 
@@ -25,7 +32,84 @@ def cli() -> None:
 
 
 def _stderr(message: str) -> None:
-    click.echo(message, err=True)
+    if _BARS is not None and _BARS.active:
+        _BARS.write(message)
+    else:
+        click.echo(message, err=True)
+
+
+class ProgressBars:
+    """``progress(stage, done, total)`` drawn as one tqdm bar per stage.
+
+    Parameters
+    ----------
+    file : file object
+        Where the bars go (standard error).
+    delay : float
+        A stage's bar appears only once it has run this long [s].
+    disable : bool or None
+        ``None`` (default): bars only on a terminal (tqdm's rule).
+    """
+
+    def __init__(self, file=None, *, delay: float = 1.0, disable: bool | None = None) -> None:
+        self.file = sys.stderr if file is None else file
+        self.delay = delay
+        self.disable = disable
+        self._bar = None
+        self._stage = None
+
+    @property
+    def active(self) -> bool:
+        """Whether a bar is open."""
+        return self._bar is not None
+
+    def __call__(self, stage: str, done: int, total: int) -> None:
+        """Show ``done`` of ``total`` for ``stage`` (a new stage opens a new bar)."""
+        from tqdm import tqdm
+
+        if self._bar is None or stage != self._stage or total != self._bar.total:
+            self.close()
+            self._stage = stage
+            self._bar = tqdm(total=total, desc=stage, file=self.file, delay=self.delay,
+                             disable=self.disable, leave=True, dynamic_ncols=True,
+                             bar_format="{desc}: {percentage:3.0f}%|{bar}| {n_fmt}/{total_fmt} "
+                                        "[{elapsed}]")
+        self._bar.update(done - self._bar.n)
+        if done >= total:
+            self.close()
+
+    def write(self, message: str) -> None:
+        """A message above the bars."""
+        from tqdm import tqdm
+
+        tqdm.write(message, file=self.file)
+
+    def close(self) -> None:
+        """Close the open bar, if any."""
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
+
+
+_BARS: ProgressBars | None = None
+
+
+def _size(path: Path) -> int:
+    return sum(p.stat().st_size for p in path.rglob("*") if p.is_file())
+
+
+def written_summary(out_dir: str | Path) -> str:
+    """What an output folder holds, in one line: data files, figures, mode-shape files."""
+    out = Path(out_dir)
+    names = sorted(p.name for p in out.iterdir() if p.is_file())
+    figures = [n for n in names if n.endswith(".png")]
+    parts = [n for n in names if not n.endswith(".png")]
+    if figures:
+        parts.append(f"{len(figures)} figure{'s' if len(figures) != 1 else ''} (PNG)")
+    modes = out / "mode_shapes"
+    if modes.is_dir():
+        parts.append(f"mode_shapes/ ({sum(1 for _ in modes.iterdir())} files)")
+    return f"{out} ({', '.join(parts)}; {_size(out) / 1e6:.1f} MB)"
 
 
 @cli.command()
@@ -33,25 +117,37 @@ def _stderr(message: str) -> None:
 @click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False),
               help="Output folder for results.json and the figures.")
 @click.option("--overwrite", is_flag=True, help="Replace the results in an existing folder.")
-@click.option("--no-plots", is_flag=True, help="Write results.json and resonances.csv only.")
-@click.option("--quiet", is_flag=True, help="No progress messages.")
+@click.option("--no-plots", is_flag=True,
+              help="No PNG figures (the data files and report.html are still written).")
+@click.option("--quiet", is_flag=True,
+              help="No progress bars, messages or closing line (warnings still show).")
 @click.option("--cache-dir", type=click.Path(file_okay=False), default=None,
               help="Folder of the FE disk cache (default: $BLADESHAFT_CACHE_DIR, else the "
                    "user cache folder).")
 def analyze(model: str, out_dir: str, overwrite: bool, no_plots: bool, quiet: bool,
             cache_dir: str | None) -> None:
     """Campbell diagram, whirl, stability and resonances of the MODEL file (TOML)."""
+    global _BARS
     from .analysis import analyze as run
 
+    start = time.perf_counter()
     command = _ARGV if _ARGV is not None else " ".join(["bladeshaft", *sys.argv[1:]])
-    result = run(model, out_dir, overwrite=overwrite, plots=not no_plots,
-                 log=None if quiet else _stderr, cache_dir=cache_dir, command=command)
+    _BARS = None if quiet else ProgressBars()
+    try:
+        result = run(model, out_dir, overwrite=overwrite, plots=not no_plots,
+                     log=None if quiet else _stderr, cache_dir=cache_dir, command=command,
+                     progress=_BARS)
+    finally:
+        if _BARS is not None:
+            _BARS.close()
+        _BARS = None
     if not quiet:
         sweep = result.campbell
         unstable = bool(sweep.unstable.any())
         click.echo(f"{sweep.n_modes} modes at {sweep.speed_rad_s.size} speeds, "
                    f"{len(result.resonances)} engine-order resonances"
-                   f"{', UNSTABLE modes found' if unstable else ''}; wrote {out_dir}/results.json")
+                   f"{', UNSTABLE modes found' if unstable else ''}; wrote "
+                   f"{written_summary(out_dir)} in {time.perf_counter() - start:.1f} s")
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None):

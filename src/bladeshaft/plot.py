@@ -2,18 +2,27 @@
 
 Each function takes ``ax=`` (a new figure when ``None``), labels its axes with quantity
 and unit, rejects unknown keywords (``TypeError``, Python's own) and returns the axes.
-Forward whirl is drawn solid, backward dashed; uncoupled curves thin grey; unstable
-stretches of a curve (growth beyond the solve's error bound) overdrawn thick red.
+
+What tells curves apart (:mod:`bladeshaft.styles`): each tracked curve has its own colour,
+forward-whirl stretches solid, backward dashed (no (colour, line style) pair repeats in a
+figure), and a legend entry ``"3: disk 1 FW"`` naming what it is
+(:mod:`bladeshaft.character`); uncoupled curves are thin grey, dotted (flexible disk on a
+rigid shaft) or dash-dot (rigid disk on the flexible shaft); engine-order lines thin black,
+labelled ``kEO``; unstable stretches (growth beyond the solve's error bound) overdrawn
+thick red. Legends sit outside the axes, to the right. Speed axes carry a second axis in
+rpm on top. ``max_frequency_hz`` caps the frequency axis (curves wholly above it are left
+out of the figure and its legend, never out of the data files).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .styles import ENGINE_ORDER_COLOUR, UNCOUPLED_STYLES, UNSTABLE_COLOUR, curve_style
 from .symmetry import engine_order_nodal_diameter
 
 if TYPE_CHECKING:
@@ -26,52 +35,119 @@ if TYPE_CHECKING:
 
 __all__ = ["campbell_diagram", "stiffness_diagram", "convergence_diagram", "interference_diagram",
            "strip_convergence_diagram", "stiffness_case_diagram", "main_job_figures",
-           "save_main_job_figures"]
+           "save_main_job_figures", "figure_names"]
+
+RPM_PER_RAD_S = 30.0 / np.pi
+_UNCOUPLED_LW = 0.9
+_CURVE_LW = 1.6
 
 
-def _axes(ax):
+def _axes(ax, *, top_axis: bool = False):
     if ax is None:
         import matplotlib.pyplot as plt
 
-        fig, ax = plt.subplots(figsize=(8, 6))
-        # fixed margins: constrained layout costs about a second per figure
-        fig.subplots_adjust(left=0.1, right=0.97, bottom=0.09, top=0.94)
+        fig, ax = plt.subplots(figsize=(10.5, 6.2))
+        # fixed margins (constrained layout costs about a second per figure); the right
+        # 30 % holds the legend, outside the data
+        fig.subplots_adjust(left=0.075, right=0.69, bottom=0.09, top=0.86 if top_axis else 0.93)
     return ax
 
 
-def _finish(ax, *, xlabel: str, ylabel: str, title: str, ncol: int = 1, which: str = "major"):
-    """Labels with units, title, grid and legend: the last step of every figure."""
+def _proxy(**kwargs):
+    """A legend handle that is not drawn in the axes."""
+    from matplotlib.lines import Line2D
+
+    return Line2D([], [], **kwargs)
+
+
+def _finish(ax, entries, *, xlabel: str, ylabel: str, title: str, which: str = "major"):
+    """Labels with units, title, grid and the legend outside the axes: every figure's end."""
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(alpha=0.3, which=which)
-    ax.legend(fontsize=7, ncol=ncol, loc="upper left")
+    handles, labels = zip(*entries, strict=True) if entries else ((), ())
+    ncol = 1 if len(entries) <= 30 else 2
+    ax.legend(handles, labels, fontsize=7, ncol=ncol, loc="upper left",
+              bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, frameon=False)
     return ax
 
 
-def _whirl_segments(x, y, forward):
-    """Split a curve into runs of constant whirl (each run keeps one end point shared)."""
-    runs, start = [], 0
-    for i in range(1, len(x) + 1):
-        if i == len(x) or forward[i] != forward[start]:
-            stop = min(i + 1, len(x))
-            runs.append((x[start:stop], y[start:stop], bool(forward[start])))
-            start = i
-    return runs
+def _top(frequency_hz, cap: float | None, margin: float = 1.05) -> float:
+    """Top of a frequency axis: a margin over the data, at most ``cap``."""
+    top = margin * float(np.nanmax(frequency_hz, initial=1.0))
+    return top if cap is None else min(top, float(cap))
 
 
-def _curves(ax, x, sweep: Sweep, *, color=None, lw=1.6, labels=True):
-    unstable = sweep.unstable
+def _with_gaps(xs: Sequence[np.ndarray], ys: Sequence[np.ndarray]):
+    """Concatenate polylines into one, separated by NaN (one Line2D for many curves)."""
+    if not xs:
+        return np.array([]), np.array([])
+    gap = np.array([np.nan])
+    x = np.concatenate([a for x in xs for a in (np.asarray(x, float), gap)])
+    y = np.concatenate([a for y in ys for a in (np.asarray(y, float), gap)])
+    return x, y
+
+
+def _whirl_masks(forward: np.ndarray):
+    """Points of the forward and backward polylines.
+
+    Each run keeps the next point, so a change of whirl between two points is drawn in
+    the style of the first.
+    """
+    backward = ~forward
+    fw = forward.copy()
+    bw = backward.copy()
+    fw[1:] |= forward[:-1]
+    bw[1:] |= backward[:-1]
+    return fw, bw
+
+
+def _tracked_curves(ax, x, sweep: Sweep, top: float, *, labels: bool = True) -> list:
+    """Each tracked curve in its colour, whirl by line style; returns its legend entries."""
+    entries = []
+    names = sweep.curve_labels() if labels and sweep.mass is not None else None
+    unstable_x, unstable_y = [], []
     for j in range(sweep.n_modes):
-        c = color or f"C{j % 10}"
-        fw = sweep.forward_fraction[:, j] >= 0.5
-        for k, (xs, ys, is_fw) in enumerate(_whirl_segments(x, sweep.frequency_hz[:, j], fw)):
-            ax.plot(xs, ys, color=c, lw=lw, ls="-" if is_fw else "--",
-                    label=f"mode {j + 1}" if labels and k == 0 else None)
-        if np.any(unstable[:, j]):
-            ys = np.where(unstable[:, j], sweep.frequency_hz[:, j], np.nan)
-            ax.plot(x, ys, color="red", lw=lw + 2.5, alpha=0.45, solid_capstyle="round")
-    return bool(np.any(unstable))
+        y = sweep.frequency_hz[:, j]
+        if np.nanmin(y) > top:
+            continue  # wholly above the frequency cap
+        colour, fw_style, bw_style = curve_style(j)
+        forward = sweep.forward_fraction[:, j] >= 0.5
+        for mask, style in zip(_whirl_masks(forward), (fw_style, bw_style), strict=True):
+            if np.count_nonzero(mask) >= 2 or (mask.all() and mask.size == 1):
+                ax.plot(x, np.where(mask, y, np.nan), color=colour, ls=style, lw=_CURVE_LW)
+        name = f"{j + 1}" + (f": {names[j]}" if names is not None else "")
+        main = fw_style if np.mean(forward) >= 0.5 else bw_style
+        entries.append((_proxy(color=colour, ls=main, lw=_CURVE_LW), name))
+        if np.any(sweep.unstable[:, j]):
+            unstable_x.append(x)
+            unstable_y.append(np.where(sweep.unstable[:, j], y, np.nan))
+    if unstable_x:
+        ax.plot(*_with_gaps(unstable_x, unstable_y), color=UNSTABLE_COLOUR, lw=_CURVE_LW + 2.5,
+                alpha=0.45, solid_capstyle="round")
+        entries.append((_proxy(color=UNSTABLE_COLOUR, lw=4, alpha=0.45), "unstable"))
+    return entries
+
+
+def _uncoupled(ax, x_of, uncoupled: Mapping[str, Sweep] | None) -> list:
+    """Each uncoupled system as one thin grey line (all its curves, NaN-separated)."""
+    entries = []
+    for name, other in (uncoupled or {}).items():
+        colour, style = UNCOUPLED_STYLES.get(name, ("#8c8c8c", (0, (3, 1, 1, 1))))
+        x = x_of(other)
+        ax.plot(*_with_gaps([x] * other.n_modes, list(other.frequency_hz.T)), color=colour,
+                ls=style, lw=_UNCOUPLED_LW)
+        entries.append((_proxy(color=colour, ls=style, lw=_UNCOUPLED_LW),
+                        f"uncoupled: {name}"))
+    return entries
+
+
+_WHIRL_ENTRIES = (("-", "forward whirl (solid)"), ("--", "backward whirl (dashed)"))
+
+
+def _whirl_entries() -> list:
+    return [(_proxy(color="0.25", ls=ls, lw=_CURVE_LW), text) for ls, text in _WHIRL_ENTRIES]
 
 
 def campbell_diagram(
@@ -83,6 +159,7 @@ def campbell_diagram(
     uncoupled: Mapping[str, Sweep] | None = None,
     max_frequency_hz: float | None = None,
     operating_range_rad_s: tuple[float, float] | None = None,
+    rpm_axis: bool = True,
     title: str | None = None,
 ):
     """Frequencies against spin speed, with engine-order lines ``k Omega``.
@@ -94,38 +171,52 @@ def campbell_diagram(
     engine_orders : sequence of int
         Orders k of the excitation lines ``f = k Omega / 2 pi``.
     resonances : sequence of Resonance
-        Marked as points.
+        Marked as open circles.
     uncoupled : mapping of name to Sweep, optional
         Drawn thin grey for comparison (paper Fig. 14).
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz] (default: 5 % over the highest frequency).
     operating_range_rad_s : (low, high), optional
         Shaded speed band [rad/s].
+    rpm_axis : bool
+        A second speed axis in rpm on top.
     """
-    ax = _axes(ax)
+    ax = _axes(ax, top_axis=rpm_axis)
     speed = sweep.speed_rad_s
+    top = _top(sweep.frequency_hz, max_frequency_hz)
+    entries = []
     if operating_range_rad_s is not None:
-        ax.axvspan(*operating_range_rad_s, color="C1", alpha=0.08, lw=0,
-                   label="operating range")
-    for name, other in (uncoupled or {}).items():
-        _curves(ax, other.speed_rad_s, other, color="0.6", lw=0.9, labels=False)
-        ax.plot([], [], color="0.6", lw=0.9, label=f"uncoupled: {name}")
-    if _curves(ax, speed, sweep):
-        ax.plot([], [], color="red", lw=4, alpha=0.45, label="unstable")
-    top = max_frequency_hz or 1.05 * float(np.nanmax(sweep.frequency_hz, initial=1.0))
+        patch = ax.axvspan(*operating_range_rad_s, color="#ffa500", alpha=0.1, lw=0)
+        entries.append((patch, "operating range"))
+    entries += _uncoupled(ax, lambda sw: sw.speed_rad_s, uncoupled)
+    curves = _tracked_curves(ax, speed, sweep, top)
+    xs, ys = [], []
     for k in engine_orders:
-        ax.plot(speed, k * speed / (2 * np.pi), color="k", lw=0.6, alpha=0.5)
         s_end = min(speed[-1], top * 2 * np.pi / k)
-        ax.annotate(f"{k}EO", (s_end, k * s_end / (2 * np.pi)), fontsize=7, alpha=0.7,
-                    xytext=(2, 2), textcoords="offset points")
-    if resonances:
-        ax.plot([r.speed_rad_s for r in resonances], [r.frequency_hz for r in resonances],
-                "o", ms=4, mfc="none", mec="k", label="resonance")
-    ax.plot([], [], "k-", lw=1.2, label="forward whirl")
-    ax.plot([], [], "k--", lw=1.2, label="backward whirl")
+        xs.append([speed[0], s_end])
+        ys.append([k * speed[0] / (2 * np.pi), k * s_end / (2 * np.pi)])
+        ax.annotate(f"{k}EO", (s_end, k * s_end / (2 * np.pi)), fontsize=7,
+                    xytext=(2, 2), textcoords="offset points", annotation_clip=False)
+    if xs:
+        ax.plot(*_with_gaps(xs, ys), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
+        entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6),
+                        "engine orders k$\\Omega$ (kEO)"))
+    shown = [r for r in resonances if r.frequency_hz <= top]
+    if shown:
+        ax.plot([r.speed_rad_s for r in shown], [r.frequency_hz for r in shown],
+                ls="none", marker="o", ms=4, mfc="none", mec="k")
+        entries.append((_proxy(ls="none", marker="o", ms=4, mfc="none", mec="k"),
+                        "resonance"))
+    entries += _whirl_entries() + curves
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(0, top)
-    return _finish(ax, xlabel="spin speed $\\Omega$ [rad/s]",
+    if rpm_axis:
+        sec = ax.secondary_xaxis("top", functions=(lambda w: w * RPM_PER_RAD_S,
+                                                   lambda r: r / RPM_PER_RAD_S))
+        sec.set_xlabel("spin speed [rpm]")
+    return _finish(ax, entries, xlabel="spin speed $\\Omega$ [rad/s]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
-                   title=title or "Campbell diagram", ncol=2)
+                   title=title or "Campbell diagram")
 
 
 def stiffness_diagram(
@@ -140,57 +231,66 @@ def stiffness_diagram(
     """Frequencies against shaft stiffness at one speed (paper Figs. 5-12).
 
     With ``ei_n_m2`` (the cantilever's nominal EI) the abscissa is ``EI`` [N m^2],
-    otherwise the dimensionless factor on the shaft stiffness matrix.
+    otherwise the dimensionless factor on the shaft stiffness matrix. ``max_frequency_hz``
+    caps the frequency axis [Hz].
     """
     ax = _axes(ax)
     scale = 1.0 if ei_n_m2 is None else ei_n_m2
-    for name, other in (uncoupled or {}).items():
-        _curves(ax, other.parameter * scale, other, color="0.6", lw=0.9, labels=False)
-        ax.plot([], [], color="0.6", lw=0.9, label=f"uncoupled: {name}")
-    if _curves(ax, sweep.parameter * scale, sweep):
-        ax.plot([], [], color="red", lw=4, alpha=0.45, label="unstable")
+    top = _top(sweep.frequency_hz, max_frequency_hz)
+    entries = _uncoupled(ax, lambda sw: sw.parameter * scale, uncoupled)
+    curves = _tracked_curves(ax, sweep.parameter * scale, sweep, top)
     ax.set_xscale("log")
-    if max_frequency_hz:
-        ax.set_ylim(0, max_frequency_hz)
-    else:
-        ax.set_ylim(bottom=0)
-    ax.plot([], [], "k-", lw=1.2, label="forward whirl")
-    ax.plot([], [], "k--", lw=1.2, label="backward whirl")
-    return _finish(ax, xlabel="shaft bending stiffness EI [N m$^2$]" if ei_n_m2 is not None
+    ax.set_ylim(0, top)
+    entries += _whirl_entries() + curves
+    return _finish(ax, entries,
+                   xlabel="shaft bending stiffness EI [N m$^2$]" if ei_n_m2 is not None
                    else "shaft stiffness scale [-]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
                    title=title or f"frequency vs shaft stiffness, $\\Omega$ = "
-                   f"{sweep.speed_rad_s[0]:g} rad/s", ncol=2, which="both")
+                   f"{sweep.speed_rad_s[0]:g} rad/s", which="both")
 
 
 def convergence_diagram(convergence: Sequence[ModalConvergence], *, ax=None,
-                        title: str | None = None):
+                        max_frequency_hz: float | None = None, title: str | None = None):
     """Fixed-hub rotating frequencies against the number of disk pairs (paper Fig. 4).
 
     Parameters
     ----------
     convergence : sequence of ModalConvergence
         From :func:`bladeshaft.sweep.modal_convergence`, one per stiffening source; the
-        first is drawn solid with markers, the others dashed (e.g. geometric stiffness
-        against strips).
+        first is drawn solid with markers, the second dashed (e.g. geometric stiffness
+        against strips). Each frequency rank has its own colour.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz].
     """
     ax = _axes(ax)
+    if len(convergence) > 2:
+        raise ValueError("convergence_diagram draws one or two stiffening sources")
+    top = _top(np.concatenate([c.frequency_hz.ravel() for c in convergence]), max_frequency_hz)
+    entries = []
+    ranks = max(c.frequency_hz.shape[1] for c in convergence)
     for k, conv in enumerate(convergence):
         table = conv.frequency_hz
         n = np.arange(1, table.shape[0] + 1)
         for j in range(table.shape[1]):
-            ax.plot(n, table[:, j], color=f"C{(j // 2) % 10}", ls="-" if k == 0 else "--",
+            colour, fw, bw = curve_style(j)
+            ax.plot(n, table[:, j], color=colour, ls=fw if k == 0 else bw,
                     marker="o" if k == 0 else None, ms=3, lw=1.2)
-        ax.plot([], [], "k-" if k == 0 else "k--", marker="o" if k == 0 else None, ms=3,
-                label=f"stiffening: {conv.stiffening_source.replace('_', ' ')}")
+        entries.append((_proxy(color="0.25", ls="-" if k == 0 else "--",
+                               marker="o" if k == 0 else None, ms=3),
+                        f"stiffening: {conv.stiffening_source.replace('_', ' ')}"))
+    for j in range(ranks):
+        entries.append((_proxy(color=curve_style(j)[0], lw=1.2), f"frequency {j + 1}"))
+    ax.set_ylim(0, top)
     speed = convergence[0].speed_rad_s
-    return _finish(ax, xlabel="number of nonrotating ND = 1 mode pairs b [-]",
+    return _finish(ax, entries, xlabel="number of nonrotating ND = 1 mode pairs b [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
                    title=title or f"convergence in disk modes, $\\Omega$ = {speed:g} rad/s")
 
 
 def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
-                         engine_orders: Sequence[int] = (), ax=None, title: str | None = None):
+                         engine_orders: Sequence[int] = (), ax=None,
+                         max_frequency_hz: float | None = None, title: str | None = None):
     """ZZENF (SAFE) interference diagram at one speed of ``diagram``.
 
     Parameters
@@ -202,24 +302,33 @@ def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
         and excites nodal diameter ``min(k mod N, N - k mod N)``.
     engine_orders : sequence of int
         Orders drawn on the zigzag excitation line.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz].
     """
     ax = _axes(ax)
     nd = np.asarray(diagram.nodal_diameters)
     frequency_hz = diagram.frequency_hz[speed_index]
     speed_rad_s = float(diagram.speeds_rad_s[speed_index])
+    entries = []
     for j in range(frequency_hz.shape[1]):
-        ax.plot(nd, frequency_hz[:, j], "o-", ms=3, lw=1.0, color=f"C{j % 10}",
-                label=f"family {j + 1}")
+        colour, style, _ = curve_style(j)
+        ax.plot(nd, frequency_hz[:, j], marker="o", ls=style, ms=3, lw=1.0, color=colour)
+        entries.append((_proxy(color=colour, ls=style, marker="o", ms=3), f"family {j + 1}"))
     orders = np.arange(0, max(engine_orders, default=0) + 1)
     zig_x = [engine_order_nodal_diameter(k, diagram.n_blades) for k in orders]
     zig_y = orders * speed_rad_s / (2 * np.pi)
-    ax.plot(zig_x, zig_y, "k-", lw=0.8, alpha=0.7, label="engine-order excitation")
+    ax.plot(zig_x, zig_y, color=ENGINE_ORDER_COLOUR, lw=0.8, alpha=0.7)
+    entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.8, alpha=0.7),
+                    "engine-order excitation"))
+    top = _top([float(np.nanmax(frequency_hz)), float(zig_y.max())], max_frequency_hz,
+               margin=1.1)
     for k in engine_orders:
-        ax.annotate(f"{k}EO", (zig_x[k], zig_y[k]), fontsize=7, xytext=(3, -3),
-                    textcoords="offset points")
+        if zig_y[k] <= top:
+            ax.annotate(f"{k}EO", (zig_x[k], zig_y[k]), fontsize=7, xytext=(3, -3),
+                        textcoords="offset points")
     ax.set_xticks(nd)
-    ax.set_ylim(0, 1.1 * max(float(np.nanmax(frequency_hz)), float(zig_y.max())))
-    return _finish(ax, xlabel="nodal diameter [-]",
+    ax.set_ylim(0, top)
+    return _finish(ax, entries, xlabel="nodal diameter [-]",
                    ylabel="natural frequency [Hz] (rotating frame, hub clamped)",
                    title=title or f"interference (ZZENF) diagram, $\\Omega$ = "
                    f"{speed_rad_s:g} rad/s")
@@ -227,7 +336,7 @@ def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
 
 def strip_convergence_diagram(strips: StripConvergence, *,
                               reference: ModalConvergence | None = None, ax=None,
-                              title: str | None = None):
+                              max_frequency_hz: float | None = None, title: str | None = None):
     """Fixed-hub rotating frequencies against the strip breakdown (paper Fig. 3).
 
     Parameters
@@ -236,27 +345,41 @@ def strip_convergence_diagram(strips: StripConvergence, *,
         Frequencies with each coarse breakdown.
     reference : ModalConvergence, optional
         The same disk with the FE geometric stiffness: its all-pairs row drawn dashed.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz].
     """
     ax = _axes(ax)
     table = strips.frequency_hz
     reference_hz = None if reference is None else reference.frequency_hz[-1]
     x = np.arange(len(strips.counts))
+    top = _top(table if reference_hz is None else np.append(table, reference_hz),
+               max_frequency_hz)
+    entries = []
     for j in range(table.shape[1]):
-        ax.plot(x, table[:, j], "o-", ms=3, lw=1.2, color=f"C{(j // 2) % 10}")
+        colour, fw, bw = curve_style(j)
+        ax.plot(x, table[:, j], marker="o", ls=fw, ms=3, lw=1.2, color=colour)
         if reference_hz is not None:
-            ax.axhline(reference_hz[j], color=f"C{(j // 2) % 10}", ls="--", lw=0.8)
-    ax.plot([], [], "ko-", ms=3, label="strip method")
+            ax.axhline(reference_hz[j], color=colour, ls=bw, lw=0.8)
+    entries.append((_proxy(color="0.25", marker="o", ms=3), "strip method"))
     if reference_hz is not None:
-        ax.plot([], [], "k--", lw=0.8, label="FE geometric stiffness")
+        entries.append((_proxy(color="0.25", ls="--", lw=0.8), "FE geometric stiffness"))
+    for j in range(table.shape[1]):
+        entries.append((_proxy(color=curve_style(j)[0], lw=1.2), f"frequency {j + 1}"))
     ax.set_xticks(x, [f"{r} x {t}" for r, t in strips.counts])
-    return _finish(ax, xlabel="strips per blade: radial x tangential [-]",
+    ax.set_ylim(0, top)
+    return _finish(ax, entries, xlabel="strips per blade: radial x tangential [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
                    title=title or f"convergence in strips, $\\Omega$ = "
                    f"{strips.speed_rad_s:g} rad/s")
 
 
-def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None, ax=None):
-    """One case of the stiffness study: coupled and uncoupled curves (paper Figs. 5-12)."""
+def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None, ax=None,
+                           max_frequency_hz: float | None = None):
+    """One case of the stiffness study: coupled and uncoupled curves (paper Figs. 5-12).
+
+    The frequency axis ends 30 % above the highest flexible-disk frequency (or at
+    ``max_frequency_hz`` [Hz] if lower).
+    """
     flexible = case.uncoupled.flexible_disk
     unc = {}
     if flexible is not None:
@@ -264,6 +387,8 @@ def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None,
     if case.uncoupled.rigid_disk is not None:
         unc["rigid disk, flexible shaft"] = case.uncoupled.rigid_disk
     top = 1.3 * float(np.max((flexible or case.coupled).frequency_hz[0]))
+    if max_frequency_hz is not None:
+        top = min(top, float(max_frequency_hz))
     pairs = f"{case.n_modes} disk mode pair{'s' if case.n_modes != 1 else ''}"
     title = (f"frequency vs shaft stiffness, $\\Omega$ = {case.speed_rad_s:g} rad/s, {pairs}"
              f"{'' if case.coriolis else ', Coriolis neglected'}")
@@ -271,39 +396,65 @@ def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None,
                              max_frequency_hz=top, title=title, ax=ax)
 
 
+def figure_names(result: AnalysisResult) -> list[str]:
+    """File names of :func:`main_job_figures`, in order, without drawing anything."""
+    names = ["campbell.png"]
+    names += [f"stiffness_{c.speed_rad_s:g}rad_s_b{c.n_modes}"
+              f"{'' if c.coriolis else '_no_coriolis'}.png" for c in result.stiffness_cases]
+    if result.convergence:
+        names.append("convergence_modes.png")
+    if result.strip_convergence is not None:
+        names.append("convergence_strips.png")
+    if result.interference is not None:
+        names += [f"interference_{float(s):g}rad_s.png"
+                  for s in result.interference.speeds_rad_s]
+    return names
+
+
 def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     """Every figure of the main job as ``(file name, axes)``, drawn one at a time."""
     an = result.spec.analysis
-    yield "campbell.png", campbell_diagram(
+    cap = getattr(an, "max_frequency_hz", None)
+    names = iter(figure_names(result))
+    yield next(names), campbell_diagram(
         result.campbell, engine_orders=an.engine_orders, resonances=result.resonances,
-        uncoupled=dict(result.uncoupled.items()), operating_range_rad_s=an.operating_range_rad_s)
+        uncoupled=dict(result.uncoupled.items()), operating_range_rad_s=an.operating_range_rad_s,
+        max_frequency_hz=cap)
     for case in result.stiffness_cases:
-        name = (f"stiffness_{case.speed_rad_s:g}rad_s_b{case.n_modes}"
-                f"{'' if case.coriolis else '_no_coriolis'}.png")
-        yield name, stiffness_case_diagram(case, ei_n_m2=result.spec.rotor.shaft.ei_n_m2)
+        yield next(names), stiffness_case_diagram(case, ei_n_m2=result.spec.rotor.shaft.ei_n_m2,
+                                                  max_frequency_hz=cap)
     if result.convergence:
-        yield "convergence_modes.png", convergence_diagram(result.convergence)
+        yield next(names), convergence_diagram(result.convergence, max_frequency_hz=cap)
     if result.strip_convergence is not None:
         geometric = [c for c in result.convergence if c.stiffening_source == "geometric_stiffness"]
-        yield "convergence_strips.png", strip_convergence_diagram(
-            result.strip_convergence, reference=geometric[0] if geometric else None)
+        yield next(names), strip_convergence_diagram(
+            result.strip_convergence, reference=geometric[0] if geometric else None,
+            max_frequency_hz=cap)
     if result.interference is not None:
-        for i, speed in enumerate(result.interference.speeds_rad_s):
-            yield f"interference_{float(speed):g}rad_s.png", interference_diagram(
-                result.interference, speed_index=i, engine_orders=an.engine_orders)
+        for i in range(len(result.interference.speeds_rad_s)):
+            yield next(names), interference_diagram(
+                result.interference, speed_index=i, engine_orders=an.engine_orders,
+                max_frequency_hz=cap)
 
 
-def save_main_job_figures(result: AnalysisResult, out_dir) -> list[Path]:
-    """Write :func:`main_job_figures` as PNG files (130 dpi) into ``out_dir``."""
+def save_main_job_figures(result: AnalysisResult, out_dir, *,
+                          progress: Callable[[int, int], None] | None = None) -> list[Path]:
+    """Write :func:`main_job_figures` as PNG files (130 dpi) into ``out_dir``.
+
+    ``progress(done, total)`` is called after each figure.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    total = len(figure_names(result))
     written = []
     for name, ax in main_job_figures(result):
         path = Path(out_dir) / name
         ax.figure.savefig(path, dpi=130)
         plt.close(ax.figure)
         written.append(path)
+        if progress is not None:
+            progress(len(written), total)
     return written

@@ -36,6 +36,9 @@ class Resonance:
     whirl : str
         Whirl of the mode at the nearer sweep point (whirl belongs to a point of a curve,
         not to the curve: a branch can change whirl through a veering).
+    label : str
+        What the mode is at that point, e.g. ``"disk 2 FW"`` (:mod:`bladeshaft.character`;
+        empty for a sweep without a mass matrix).
     """
 
     mode: int
@@ -43,6 +46,7 @@ class Resonance:
     speed_rad_s: float
     frequency_hz: float
     whirl: str
+    label: str = ""
 
 
 def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
@@ -65,6 +69,7 @@ def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
     speeds = sweep.speed_rad_s
     omega = 2 * np.pi * sweep.frequency_hz
     whirl = sweep.whirl
+    labels = sweep.label if sweep.mass is not None else np.full(whirl.shape, "")
     out = []
     for k in engine_orders:
         gap = omega - k * speeds[:, None]  # (K, n)
@@ -74,9 +79,10 @@ def resonances(sweep: Sweep, engine_orders: Sequence[int]) -> list[Resonance]:
         for i, mode in zip(*np.nonzero(crossing), strict=True):
             t = lo[i, mode] / (lo[i, mode] - hi[i, mode])
             speed = speeds[i] + t * (speeds[i + 1] - speeds[i])
+            near = i if t < 0.5 else i + 1
             out.append(Resonance(mode=int(mode) + 1, order=int(k), speed_rad_s=float(speed),
                                  frequency_hz=float(k * speed / (2 * np.pi)),
-                                 whirl=str(whirl[i if t < 0.5 else i + 1, mode])))
+                                 whirl=str(whirl[near, mode]), label=str(labels[near, mode])))
     return sorted(out, key=lambda r: (r.speed_rad_s, r.order))
 
 

@@ -190,6 +190,7 @@ def build_disk(
     geometric_stiffness: bool = True,
     lumping: str = "row_sum",
     strip_layers: str = "all",
+    progress=None,
 ) -> dict:
     """Build the FE bladed disk and return the core's modal input (module docstring).
 
@@ -206,6 +207,9 @@ def build_disk(
     strip_layers
         ``"all"`` (default) or ``"mid_surface"``: which through-thickness point layers
         of the blades carry strips (:func:`blade_strips`).
+    progress : callable, optional
+        ``progress(done, total)`` after each stage of the build (assembly, annulus,
+        sector eigensolve, expansion, prestress, strips).
 
     Returns
     -------
@@ -214,11 +218,24 @@ def build_disk(
     """
     if not isinstance(params, BladedDiskParams):
         raise ModelError(f"params must be a BladedDiskParams; got {type(params).__name__}")
+    total = 4 + int(geometric_stiffness) + int(params.blade is not None)
+    done = 0
+
+    def step():
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(done, total)
+
     smesh = sector_mesh(params)
     sector = cyclic_sector(smesh)
+    step()
     annulus = full_annulus(sector, lumping=lumping)
+    step()
     modes = solve_harmonic(sector, 1, n_modes)
+    step()
     pairs = expand_nd1_pairs(sector, annulus, modes)
+    step()
     m = annulus.scalar_mass.tocsr()
     m.sort_indices()
     out = {
@@ -234,10 +251,12 @@ def build_disk(
     if geometric_stiffness:
         _, _, k_sigma = sector_prestress(sector)
         out["geometric_stiffness"] = modal_geometric_stiffness(annulus, k_sigma, pairs)
+        step()
     if params.blade is not None:
         out["radial_strips"], out["tangential_strips"] = blade_strips(
             smesh, sector, annulus, strip_layers
         )
+        step()
     return out
 
 

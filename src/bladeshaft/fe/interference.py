@@ -82,6 +82,7 @@ def nodal_diameter_campbell(
     *,
     nodal_diameters=None,
     sigma: float = 0.0,
+    progress=None,
 ) -> InterferenceDiagram:
     """Rotating-frame, hub-clamped natural frequencies per nodal diameter and speed.
 
@@ -105,6 +106,8 @@ def nodal_diameter_campbell(
     sigma
         Shift in ``omega^2`` (rad^2/s^2); 0 (default) gives the lowest modes while the
         prestressed stiffness stays positive definite.
+    progress : callable, optional
+        ``progress(done, total)`` after the sector assembly and after each solve.
 
     Returns
     -------
@@ -135,6 +138,9 @@ def nodal_diameter_campbell(
         sp.kron(k_sigma, sp.eye(3), format="csr")
         - spin_softening_matrix(sector.basis, sector.material.density_kg_m3)
     ).tocsr()
+    total, done = 1 + nds.size * speeds.size, 1
+    if progress is not None:
+        progress(done, total)
 
     freq = np.empty((speeds.size, nds.size, n_modes))
     with threadpool_limits(1):
@@ -163,5 +169,8 @@ def nodal_diameter_campbell(
                         f"{k} at {speed!r} rad/s: spin softening exceeds the stiffness"
                     )
                 freq[i, j] = np.sqrt(lam) / (2.0 * math.pi)
+                done += 1
+                if progress is not None:
+                    progress(done, total)
     return InterferenceDiagram(speeds_rad_s=speeds, nodal_diameters=nds, frequency_hz=freq,
                                n_blades=int(params.n_blades))

@@ -105,7 +105,8 @@ def check_size(params, log: Callable[[str], None] | None = None) -> int:
 
 
 def generated_disk(table: dict, *, log: Callable[[str], None] | None = None,
-                   cache_dir: Path | None = None, **disk_options):
+                   cache_dir: Path | None = None,
+                   progress: Callable[[int, int], None] | None = None, **disk_options):
     """Build (or read from the verified cache) the FE disk of a ``[disk]`` table.
 
     Parameters
@@ -116,6 +117,8 @@ def generated_disk(table: dict, *, log: Callable[[str], None] | None = None,
         Receives progress messages about the FE build; ``None`` says nothing.
     cache_dir : Path, optional
         Cache folder (default :func:`bladeshaft.io.cache.default_cache_dir`).
+    progress : callable, optional
+        ``progress(done, total)`` through the stages of an FE build (none from the cache).
     **disk_options
         ``damping_ratio``, ``cyclic_tolerance`` of :class:`~bladeshaft.model.BladedDisk`.
 
@@ -137,7 +140,7 @@ def generated_disk(table: dict, *, log: Callable[[str], None] | None = None,
         if log is not None:
             log("building the finite-element bladed disk"
                 + (" (cached for later runs)" if use_cache else "") + " ...")
-        data = fe.build_disk(params, n_modes)
+        data = fe.build_disk(params, n_modes, progress=progress)
         if use_cache:
             cache.store("fe-disk", definition, {k: np.asarray(v) for k, v in data.items()})
     return disk_from_arrays(data, source="generated FE disk", **disk_options), params

@@ -235,7 +235,7 @@ def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> 
 
 # -- one parser per table ----------------------------------------------------------------
 def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
-          cache_dir: Path | None) -> tuple[BladedDisk, object | None]:
+          cache_dir: Path | None, progress=None) -> tuple[BladedDisk, object | None]:
     """``[disk]``: a disk.npz file, or the built-in FE generator (with its sub-tables)."""
     if not isinstance(table, dict):
         raise ModelError("[disk] must be a table")
@@ -250,7 +250,7 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
             raise ModelError(f"disk.generator must be 'fe'; got {table['generator']!r}")
         if "modes" in table:
             raise ModelError("give either disk.modes (a file) or disk.generator, not both")
-        return generated_disk(table, log=log, cache_dir=cache_dir, **options)
+        return generated_disk(table, log=log, cache_dir=cache_dir, progress=progress, **options)
     _check_keys(table, "disk")
     if not isinstance(table.get("modes"), str):
         raise ModelError("disk.modes must name the disk modes file (.npz, or an ANSYS cyclic "
@@ -439,7 +439,8 @@ def _mode_shapes(table, rotor: Rotor, analysis: Analysis) -> ModeShapesSpec:
 
 
 def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
-               cache_dir: str | Path | None = None) -> ModelFile:
+               cache_dir: str | Path | None = None,
+               progress: Callable[[int, int], None] | None = None) -> ModelFile:
     """Read and validate a TOML model file.
 
     Parameters
@@ -451,6 +452,8 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
     cache_dir : str or Path, optional
         Folder of the FE disk cache (default :func:`bladeshaft.io.cache.default_cache_dir`:
         ``$BLADESHAFT_CACHE_DIR``, else the user cache folder).
+    progress : callable, optional
+        ``progress(done, total)`` through the stages of an FE disk build.
 
     Raises
     ------
@@ -484,7 +487,7 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
             _check_keys(table, section)  # every key, before any expensive step
 
     disk, fe_params = _disk(doc["disk"], path.parent, log,
-                            None if cache_dir is None else Path(cache_dir))
+                            None if cache_dir is None else Path(cache_dir), progress)
     rotor = Rotor(disk, _shaft(doc["shaft"]))
     analysis = _analysis(doc["analysis"], rotor)
     return ModelFile(

@@ -19,12 +19,25 @@ from pathlib import Path
 
 from ..errors import BladeshaftError
 
-__all__ = ["OUTPUT_PATTERNS", "OutputError", "OutputFolder"]
+__all__ = ["OUTPUT_FOLDERS", "OUTPUT_PATTERNS", "OutputError", "OutputFolder"]
 
 OUTPUT_PATTERNS = ("results.json", "resonances.csv", "*.png", "*.csv", "*.json", "*.nc",
                    "*.html", "*.vtu", "*.pvd")
 """Names of the files bladeshaft writes into an output folder: ``--overwrite`` replaces a
 folder holding only such files, and refuses one holding anything else."""
+
+OUTPUT_FOLDERS = ("mode_shapes",)
+"""Sub-folders bladeshaft writes (one level, files of :data:`OUTPUT_PATTERNS` only)."""
+
+
+def _ours(path: Path, *, top: bool = True) -> bool:
+    """Whether ``path`` is a file (or, at the top, a sub-folder) bladeshaft writes."""
+    if path.is_dir():
+        if path.is_symlink():  # never recurse through a link
+            return False
+        return top and path.name in OUTPUT_FOLDERS and all(_ours(p, top=False)
+                                                           for p in path.iterdir())
+    return any(fnmatch.fnmatch(path.name, pat) for pat in OUTPUT_PATTERNS)
 
 
 class OutputError(BladeshaftError, OSError):
@@ -75,9 +88,7 @@ class OutputFolder:
                 first = sorted(p.name for p in target.iterdir())[0]
                 raise OutputError(f"{target / first} exists; choose another --out or pass "
                                   "--overwrite")
-            foreign = [p.name for p in sorted(target.iterdir())
-                       if p.is_dir() or not any(fnmatch.fnmatch(p.name, pat)
-                                                for pat in OUTPUT_PATTERNS)]
+            foreign = [p.name for p in sorted(target.iterdir()) if not _ours(p)]
             if foreign:
                 raise OutputError(f"{target} holds files bladeshaft did not write "
                                   f"({', '.join(foreign[:3])}); --overwrite replaces a "

@@ -12,13 +12,18 @@ Extensions: ``forward_fraction`` [K][n] (kinetic-energy share of forward whirl, 
 order), ``unstable`` [K][n] (growth beyond the solve's error bound, see :mod:`bladeshaft.solve`),
 ``growth_rate_tolerance_1_s`` [K][n] (that bound),
 ``curve`` [K][n] (1-based tracked-curve number of each entry: the entries of one
-curve across speeds form one continuous mode), ``resonances`` (engine-order crossings),
+curve across speeds form one continuous mode), ``label`` [K][n] (what the mode is, e.g.
+``"disk 2 FW"``, ``"shaft tilt BW"``: :mod:`bladeshaft.character`) and ``shaft_share``
+[K][n] (the shaft's share of its kinetic energy; both also in ``uncoupled``, not in
+``stiffness_sweeps``), ``resonances`` (engine-order crossings, with the ``label``),
 ``uncoupled`` and ``stiffness_sweeps`` (the same layout, over speed or stiffness scale),
 ``convergence``, ``interference`` (with the engine-order ``margins``),
 ``operating_range_rad_s`` (and ``in_operating_range`` on each resonance), ``status``
 (``"complete"``), ``provenance`` (package and version, model file and its SHA-256, date,
 command, Python), ``model``
 (counts, units, coordinate order), ``coordinates`` and ``units``.
+
+The file is written compactly (no indentation or spaces: ``separators=(",", ":")``).
 """
 
 from __future__ import annotations
@@ -47,8 +52,13 @@ def _finite(x):
     return [None if not math.isfinite(v) else float(v) for v in x]
 
 
-def sweep_dict(sweep: Sweep) -> dict:
-    """The per-point lists of a sweep, each row ascending in frequency."""
+def sweep_dict(sweep: Sweep, *, character: bool = True) -> dict:
+    """The per-point lists of a sweep, each row ascending in frequency.
+
+    With ``character`` (and a sweep that has its mass matrix) also ``label`` and
+    ``shaft_share`` (:mod:`bladeshaft.character`); the stiffness sweeps of
+    ``results.json`` leave them out (they would double its size).
+    """
     order = sweep.ascending()
     take = lambda a: np.take_along_axis(a, order, axis=1)  # noqa: E731
     out = {
@@ -62,15 +72,19 @@ def sweep_dict(sweep: Sweep) -> dict:
         "growth_rate_tolerance_1_s": [_finite(r) for r in take(sweep.growth_rate_tolerance_1_s)],
         "curve": (order + 1).tolist(),
     }
+    if character and sweep.mass is not None:
+        out["label"] = take(sweep.label).tolist()
+        out["shaft_share"] = [_finite(r) for r in take(sweep.shaft_share)]
     if sweep.parameter_name != "speed_rad_s":
         out["speed_rad_s"] = float(sweep.speed_rad_s[0])
     return out
 
 
 def _stiffness_case(case: StiffnessCase) -> dict:
-    doc = sweep_dict(case.coupled)
+    doc = sweep_dict(case.coupled, character=False)
     doc.update(n_modes=case.n_modes, coriolis=case.coriolis)
-    doc["uncoupled"] = {name: sweep_dict(sw) for name, sw in case.uncoupled.items()}
+    doc["uncoupled"] = {name: sweep_dict(sw, character=False)
+                        for name, sw in case.uncoupled.items()}
     return doc
 
 
@@ -161,35 +175,48 @@ def results_document(result: AnalysisResult, *, command: str | None = None) -> d
     out["status"] = "complete"
     out["provenance"] = provenance(result, command)
     out["units"] = {"speed_rad_s": "rad/s", "frequency_hz": "Hz", "growth_rate_1_s": "1/s",
-                    "growth_rate_tolerance_1_s": "1/s",
+                    "growth_rate_tolerance_1_s": "1/s", "shaft_share": "1",
                     "stiffness_scale": "factor on the shaft stiffness (on EI for a cantilever)"}
     return out
 
 
 def write_results(path: str | Path, document: dict) -> Path:
-    """Write ``document`` as JSON (indent 1); the caller decides about overwriting."""
+    """Write ``document`` as compact JSON; the caller decides about overwriting."""
     path = Path(path)
-    path.write_text(json.dumps(document, indent=1, allow_nan=False) + "\n", encoding="utf-8")
+    path.write_text(json.dumps(document, separators=(",", ":"), allow_nan=False) + "\n",
+                    encoding="utf-8")
     return path
 
 
 def write_resonance_table(path: str | Path, result: AnalysisResult) -> Path:
-    """The resonance table as CSV (mode, engine order, speed, frequency, whirl, range)."""
+    """The resonance table as CSV (mode, engine order, speed, frequency, whirl, range, label)."""
     operating = result.spec.analysis.operating_range_rad_s
     low, high = operating or (-np.inf, np.inf)
-    lines = ["mode,engine_order,speed_rad_s,speed_rpm,frequency_hz,whirl,in_operating_range"]
+    lines = ["mode,engine_order,speed_rad_s,speed_rpm,frequency_hz,whirl,in_operating_range,"
+             "label"]
     for r in result.resonances:
         lines.append(f"{r.mode},{r.order},{r.speed_rad_s:.4f},{r.speed_rad_s * 30 / np.pi:.2f},"
                      f"{r.frequency_hz:.4f},{r.whirl},"
-                     f"{'' if operating is None else low <= r.speed_rad_s <= high}")
+                     f"{'' if operating is None else low <= r.speed_rad_s <= high},{r.label}")
     path = Path(path)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
 
 
 def write_analysis(out_dir: str | Path, result: AnalysisResult, *,
-                   command: str | None = None) -> None:
-    """``results.json`` and ``resonances.csv`` of an analysis into ``out_dir``."""
+                   command: str | None = None) -> dict:
+    """The data files of an analysis into ``out_dir``; returns the ``results.json`` document.
+
+    ``results.json``, ``resonances.csv``, and the Campbell sweep as ``campbell.nc`` and
+    ``campbell.csv`` (:mod:`bladeshaft.io.labelled`).
+    """
+    from .labelled import write_campbell_csv, write_campbell_netcdf
+
     out = Path(out_dir)
+    document = results_document(result, command=command)
     write_resonance_table(out / "resonances.csv", result)
-    write_results(out / "results.json", results_document(result, command=command))
+    write_campbell_csv(out / "campbell.csv", result.campbell)
+    provenance_attrs = {f"provenance_{k}": v for k, v in document["provenance"].items()}
+    write_campbell_netcdf(out / "campbell.nc", result.campbell, attrs=provenance_attrs)
+    write_results(out / "results.json", document)
+    return document

@@ -1,0 +1,320 @@
+"""Coupled mode shapes for ParaView: VTU files (through meshio) and PVD animations.
+
+For each speed and tracked curve of ``[mode_shapes]`` the main job writes, in the
+sub-folder ``mode_shapes/`` of the output folder::
+
+    <speed>rad_s_mode<NN>_<label>.vtu        the complex mode
+    <speed>rad_s_mode<NN>_<label>.pvd        an animation of one whirl period, with
+    <speed>rad_s_mode<NN>_<label>_<kkk>.vtu  its frames k = 0 ... frames - 1
+    index.csv                                one row per mode: files, speed, frequency,
+                                             whirl, label, amplitude scale and phase
+
+**Geometry.** The full annulus in the disk frame at its reference angle (``z`` along the
+shaft from the hub attachment point, as ``disk.nodes``): for a disk built by the FE
+generator, the linear hexahedra of its 27-node elements (their corner points, one VTK
+hexahedron per element and sector); for any other disk (``disk.npz``, ANSYS) every point
+as a vertex cell. Then the **shaft line** along the axis as line cells: for a cantilever,
+from the clamp at ``z = -length`` to the hub, deflected as the massless Euler-Bernoulli
+cantilever of the model deflects under its tip loads (the cubic Hermite shape through the
+hub's ``u, v`` and slopes ``du/dz = phi_y``, ``dv/dz = -phi_x``); for a matrix support a
+rigid stub a third of the disk's radius long moving with the hub station; on a rigid shaft
+the same stub at rest.
+
+**Fields.** With ``x`` the mode's coordinates (``Sweep.vectors``, unit mass norm) the
+complex displacement of disk point ``p`` is ``A_p = c * disk.fields[p] @ x``, of the
+shaft line ``c * H @ x_hub``; the one complex factor ``c = s exp(i phase)`` scales the
+mode for display (the largest ``|A_p|`` is 5 % of the model's size: the disk's outer
+radius or the shaft's length, whichever is larger) and turns its phase so that the
+phase-0 deflection is the largest. Point data of the complex mode: ``displacement``
+(``Re A``, the phase-0 deflection: use ParaView's *Warp By Vector*),
+``displacement_real``, ``displacement_imag``, ``amplitude`` (``|A_p|``),
+``disk_point_index`` (the row of ``disk.nodes``; -1 on the shaft line); cell data
+``part`` (0 disk, 1 shaft). Frame ``k`` carries ``displacement = Re(A exp(2 pi i k /
+frames))`` at ``timestep = k / (frames f)`` seconds in the PVD file, so ParaView plays one
+period of the real motion ``Re(x exp(i omega t))`` (growth rates are not shown). Field
+data of every file: ``mode``, ``speed_rad_s``, ``frequency_hz``, ``growth_rate_1_s``,
+``forward_fraction``, ``amplitude_scale`` (``s``), ``phase_rad``, ``time_s``.
+
+In the fixed frame the disk-pair coordinates are fixed-frame (multiblade) coordinates:
+the picture is the deflection seen from space with the blades at their reference
+positions (exact for the ND = 1 content of the motion); in the rotating frame (rigid
+shaft) it is the deflection seen on the disk.
+"""
+
+from __future__ import annotations
+
+import csv
+import re
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from ..disk import HUB_DOFS
+from ..errors import BladeshaftWarning
+from ..symmetry import rotation_z
+
+if TYPE_CHECKING:
+    from ..analysis import AnalysisResult
+    from ..model import BladedDisk, Shaft
+
+__all__ = ["AnnulusMesh", "annulus_mesh", "shaft_line", "mode_displacement",
+           "write_mode_shapes", "MODE_SHAPES_FOLDER", "DISPLAY_FRACTION", "VTK_HEX_ORDER"]
+
+MODE_SHAPES_FOLDER = "mode_shapes"
+"""Sub-folder of the output folder holding the mode-shape files."""
+
+DISPLAY_FRACTION = 0.05
+"""Largest displacement of a written mode, as a fraction of the model's size."""
+
+VTK_HEX_ORDER = (0, 3, 6, 2, 1, 5, 7, 4)
+"""Corner order of a VTK hexahedron in scikit-fem's hexahedron numbering (as
+``skfem.io.meshio``)."""
+
+SHAFT_POINTS = 21
+"""Points of the shaft line of a cantilever."""
+
+
+@dataclass(frozen=True, eq=False)
+class AnnulusMesh:
+    """Points and cells of the full annulus for VTK.
+
+    Attributes
+    ----------
+    point_index : (Q,) int array
+        Row of ``disk.nodes`` of each written point.
+    cell_type : str
+        ``"hexahedron"`` (FE disks) or ``"vertex"``.
+    cells : (n_cells, 8 or 1) int array
+        Connectivity in the written points' numbering.
+    """
+
+    point_index: np.ndarray
+    cell_type: str
+    cells: np.ndarray
+
+
+def annulus_mesh(disk: BladedDisk, fe_params=None) -> AnnulusMesh:
+    """The annulus as VTK cells: FE hexahedra when ``fe_params`` built it, else vertices.
+
+    Parameters
+    ----------
+    disk : BladedDisk
+    fe_params : bladeshaft.fe.BladedDiskParams, optional
+        The parameters the disk was generated from: its sector mesh (cheap, no assembly)
+        is rotated into each sector and its corners matched to ``disk.nodes``.
+    """
+    vertices = AnnulusMesh(point_index=np.arange(disk.n_points), cell_type="vertex",
+                           cells=np.arange(disk.n_points)[:, None])
+    if fe_params is None:
+        return vertices
+    from scipy.spatial import cKDTree
+
+    from ..fe import sector_mesh
+
+    mesh = sector_mesh(fe_params).mesh
+    corners = mesh.p[:, mesh.t[list(VTK_HEX_ORDER)]]  # (3, 8, n_elements)
+    beta = 2 * np.pi / disk.n_blades
+    tree = cKDTree(disk.nodes)
+    size = float(np.max(np.linalg.norm(disk.nodes, axis=1)))
+    cells = []
+    for j in range(disk.n_blades):
+        xyz = np.einsum("ab,bce->eca", rotation_z(j * beta), corners)  # (n_el, 8, 3)
+        dist, idx = tree.query(xyz.reshape(-1, 3))
+        if dist.max() > 1e-7 * size:
+            warnings.warn("mode shapes: the FE mesh does not match the disk's points "
+                          f"(off by {dist.max():.3g} m); the annulus is written as points",
+                          BladeshaftWarning, stacklevel=2)
+            return vertices
+        cells.append(idx.reshape(-1, 8))
+    cells = np.concatenate(cells)
+    used, local = np.unique(cells, return_inverse=True)
+    return AnnulusMesh(point_index=used, cell_type="hexahedron",
+                       cells=local.reshape(cells.shape))
+
+
+def shaft_line(shaft: Shaft, disk_radius_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Points of the shaft line and the map from the hub coordinates to their displacement.
+
+    Parameters
+    ----------
+    shaft : Shaft
+    disk_radius_m : float
+        Sets the length of the stub drawn for a matrix or rigid support.
+
+    Returns
+    -------
+    points : (S, 3) array
+        On the axis, from ``z = -length`` (the clamp) to the hub at ``z = 0``.
+    hub_map : (S, 3, 4) array
+        Displacement of each point per unit ``u, v, phi_x, phi_y`` (module docstring);
+        zero for a rigid shaft.
+    """
+    if shaft.kind == "cantilever":
+        length = float(shaft.length_m)
+        xi = np.linspace(0.0, 1.0, SHAFT_POINTS)
+        h_w = 3 * xi**2 - 2 * xi**3  # tip deflection
+        h_t = length * (xi**3 - xi**2)  # tip slope
+        z = -length + length * xi
+        hub_map = np.zeros((xi.size, 3, 4))
+        hub_map[:, 0, 0] = h_w
+        hub_map[:, 0, 3] = h_t  # du/dz = phi_y
+        hub_map[:, 1, 1] = h_w
+        hub_map[:, 1, 2] = -h_t  # dv/dz = -phi_x
+    else:
+        z = np.linspace(-disk_radius_m / 3.0, 0.0, 5)
+        hub_map = np.zeros((z.size, 3, 4))
+        if not shaft.is_rigid:  # rigid body of the station: s + theta x (0, 0, z)
+            hub_map[:, 0, 0] = 1.0
+            hub_map[:, 1, 1] = 1.0
+            hub_map[:, 0, 3] = z
+            hub_map[:, 1, 2] = -z
+    points = np.stack([np.zeros_like(z), np.zeros_like(z), z], axis=1)
+    return points, hub_map
+
+
+def mode_displacement(disk: BladedDisk, shaft: Shaft, coordinates, x: np.ndarray,
+                      mesh: AnnulusMesh) -> tuple[np.ndarray, np.ndarray]:
+    """Unscaled complex displacement of the written points: annulus, then shaft line.
+
+    Returns
+    -------
+    points : (Q + S, 3) array
+    displacement : (Q + S, 3) complex array
+        ``disk.fields @ x`` on the annulus points, the shaft line's map on the hub part.
+    """
+    x = np.asarray(x)
+    has_hub = tuple(coordinates[:4]) == HUB_DOFS
+    fields = disk.fields[mesh.point_index]
+    if not has_hub:
+        fields = fields[:, :, 4:]
+    disk_part = fields @ x
+    radius = float(np.max(np.hypot(disk.nodes[:, 0], disk.nodes[:, 1])))
+    line_points, hub_map = shaft_line(shaft, radius)
+    hub_x = x[:4] if has_hub else np.zeros(4)
+    points = np.concatenate([disk.nodes[mesh.point_index], line_points])
+    return points, np.concatenate([disk_part, hub_map @ hub_x])
+
+
+def _display_factor(displacement: np.ndarray, size: float) -> complex:
+    """The display factor ``c = s exp(i phase)`` of a mode.
+
+    The largest ``|A_p|`` becomes ``DISPLAY_FRACTION * size``, and the phase maximizes
+    ``||Re(c A)||`` (the phase-0 frame is the largest deflection).
+    """
+    phase = -0.5 * np.angle(np.sum(displacement**2))
+    largest = float(np.max(np.linalg.norm(displacement, axis=1)))
+    scale = DISPLAY_FRACTION * size / largest if largest > 0 else 1.0
+    return scale * np.exp(1j * phase)
+
+
+def _slug(label: str) -> str:
+    return re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_")
+
+
+def _pvd(path: Path, frames: list[tuple[float, str]]) -> None:
+    rows = "\n".join(f'    <DataSet timestep="{t!r}" group="" part="0" file={quoteattr(f)}/>'
+                     for t, f in frames)
+    path.write_text('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1" '
+                    f'byte_order="LittleEndian">\n  <Collection>\n{rows}\n  </Collection>\n'
+                    "</VTKFile>\n", encoding="utf-8")
+
+
+def write_mode_shapes(out_dir: str | Path, result: AnalysisResult, *,
+                      progress: Callable[[int, int], None] | None = None) -> list[Path]:
+    """Write the ``[mode_shapes]`` of an analysis into ``out_dir/mode_shapes/``.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        The output folder (the sub-folder is created).
+    result : AnalysisResult
+        Its ``spec.mode_shapes`` says which speeds, curves and frames; the modes are those
+        of its Campbell sweep.
+    progress : callable, optional
+        ``progress(done, total)`` after each mode.
+
+    Returns
+    -------
+    list of Path
+        Every file written.
+    """
+    import meshio
+
+    spec, sweep = result.spec, result.campbell
+    request = spec.mode_shapes
+    disk, shaft = spec.rotor.disk, spec.rotor.shaft
+    folder = Path(out_dir) / MODE_SHAPES_FOLDER
+    folder.mkdir(exist_ok=True)
+    mesh = annulus_mesh(disk, spec.fe_params)
+    radius = float(np.max(np.hypot(disk.nodes[:, 0], disk.nodes[:, 1])))
+    size = max(radius, float(shaft.length_m or 0.0))
+    n_disk = mesh.point_index.size
+    written, rows = [], []
+    total = len(request.speeds_rad_s) * len(request.modes)
+    for speed in request.speeds_rad_s:
+        k = int(np.argmin(np.abs(sweep.speed_rad_s - speed)))
+        for mode in request.modes:
+            j = mode - 1
+            points, raw = mode_displacement(disk, shaft, sweep.coordinates,
+                                            sweep.vectors[k, :, j], mesh)
+            factor = _display_factor(raw, size)
+            amplitude = factor * raw
+            n_line = points.shape[0] - n_disk
+            cells = [(mesh.cell_type, mesh.cells),
+                     ("line", n_disk + np.stack([np.arange(n_line - 1),
+                                                 np.arange(1, n_line)], axis=1))]
+            part = [np.zeros(len(mesh.cells), dtype=np.int32),
+                    np.ones(n_line - 1, dtype=np.int32)]
+            frequency = float(sweep.frequency_hz[k, j])
+            label = str(sweep.label[k, j])
+            info = {"mode": np.array([mode]), "speed_rad_s": np.array([sweep.speed_rad_s[k]]),
+                    "frequency_hz": np.array([frequency]),
+                    "growth_rate_1_s": np.array([sweep.growth_rate_1_s[k, j]]),
+                    "forward_fraction": np.array([sweep.forward_fraction[k, j]]),
+                    "amplitude_scale": np.array([abs(factor)]),
+                    "phase_rad": np.array([np.angle(factor)])}
+            stem = f"{float(sweep.speed_rad_s[k]):g}rad_s_mode{mode:02d}_{_slug(label)}"
+            index = np.concatenate([mesh.point_index, np.full(n_line, -1)]).astype(np.int64)
+            complex_mode = meshio.Mesh(
+                points, cells,
+                point_data={"displacement": amplitude.real, "displacement_real": amplitude.real,
+                            "displacement_imag": amplitude.imag,
+                            "amplitude": np.linalg.norm(amplitude, axis=1),
+                            "disk_point_index": index},
+                cell_data={"part": part}, field_data={**info, "time_s": np.array([0.0])})
+            path = folder / f"{stem}.vtu"
+            meshio.write(path, complex_mode, file_format="vtu")
+            written.append(path)
+            frame_files = []
+            if request.frames and frequency > 0:
+                for f in range(request.frames):
+                    t = f / (request.frames * frequency)
+                    shape = (amplitude * np.exp(2j * np.pi * f / request.frames)).real
+                    frame = meshio.Mesh(points, cells, point_data={"displacement": shape},
+                                        cell_data={"part": part},
+                                        field_data={**info, "time_s": np.array([t])})
+                    name = f"{stem}_{f:03d}.vtu"
+                    meshio.write(folder / name, frame, file_format="vtu")
+                    written.append(folder / name)
+                    frame_files.append((t, name))
+                _pvd(folder / f"{stem}.pvd", frame_files)
+                written.append(folder / f"{stem}.pvd")
+            rows.append({"speed_rad_s": float(sweep.speed_rad_s[k]), "mode": mode,
+                         "frequency_hz": frequency, "whirl": str(sweep.whirl[k, j]),
+                         "label": label, "vtu": f"{stem}.vtu",
+                         "pvd": f"{stem}.pvd" if frame_files else "",
+                         "frames": len(frame_files), "amplitude_scale": abs(factor),
+                         "phase_rad": float(np.angle(factor))})
+            if progress is not None:
+                progress(len(rows), total)
+    with open(folder / "index.csv", "w", newline="", encoding="utf-8") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    written.append(folder / "index.csv")
+    return written

@@ -1,0 +1,405 @@
+"""``report.html``: one self-contained page of an analysis, readable offline.
+
+No external resource of any kind (no CDN, font, script or image link): the Campbell
+diagram is inline SVG drawn here (no matplotlib), each of its points an invisible circle
+carrying its values in ``data-*`` attributes and a ``<title>`` tooltip, and a short
+inline script shows the hovered point's speed, frequency, mode, label, whirl and growth
+rate in the read-out above the diagram; the other figures are the main job's PNG files
+embedded as base64 ``data:`` images. Sections: model summary and provenance, stability
+status, Campbell diagram with its legend beside it (outside the data), the resonance
+table, the interference margins, the warnings raised during the run, the figures, the
+mode-shape files and the folder's files. The page comes from the template
+``templates/report.html`` (:class:`string.Template`).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+import re
+from collections.abc import Sequence
+from importlib import resources
+from pathlib import Path
+from string import Template
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .styles import (
+    ENGINE_ORDER_COLOUR,
+    UNCOUPLED_STYLES,
+    UNSTABLE_COLOUR,
+    curve_style,
+    svg_dasharray,
+)
+
+if TYPE_CHECKING:
+    from .analysis import AnalysisResult
+    from .resonance import Resonance
+    from .sweep import Sweep
+
+__all__ = ["write_report", "report_html", "campbell_svg"]
+
+RPM_PER_RAD_S = 30.0 / math.pi
+_WIDTH, _HEIGHT = 860, 560
+_LEFT, _RIGHT, _TOP, _BOTTOM = 64, 16, 48, 52
+
+
+def _e(value) -> str:
+    return html.escape(str(value), quote=True)
+
+
+def _g(value: float, digits: int = 4) -> str:
+    return f"{value:.{digits}g}"
+
+
+def _ticks(lo: float, hi: float, count: int = 7) -> np.ndarray:
+    """Round tick values (1, 2, 2.5, 5 x 10^k steps) covering ``[lo, hi]``."""
+    span = hi - lo
+    if not span > 0:
+        return np.array([lo])
+    raw = span / count
+    magnitude = 10.0 ** math.floor(math.log10(raw))
+    step = next(m * magnitude for m in (1, 2, 2.5, 5, 10) if m * magnitude >= raw)
+    start = math.ceil(lo / step - 1e-9) * step
+    return np.arange(start, hi + 1e-9 * span, step)
+
+
+class _Frame:
+    """Data to SVG coordinates of the plot area."""
+
+    def __init__(self, x0: float, x1: float, top: float):
+        self.x0, self.x1, self.top = x0, x1 if x1 > x0 else x0 + 1.0, top
+        self.w = _WIDTH - _LEFT - _RIGHT
+        self.h = _HEIGHT - _TOP - _BOTTOM
+
+    def x(self, v):
+        return _LEFT + (np.asarray(v, float) - self.x0) / (self.x1 - self.x0) * self.w
+
+    def y(self, v):
+        return _TOP + self.h - np.asarray(v, float) / self.top * self.h
+
+
+def _path(xs: np.ndarray, ys: np.ndarray) -> str:
+    """SVG path data of a polyline, broken where a value is NaN."""
+    parts, pen = [], False
+    for x, y in zip(xs, ys, strict=True):
+        if not (math.isfinite(x) and math.isfinite(y)):
+            pen = False
+            continue
+        parts.append(f"{'L' if pen else 'M'}{x:.1f} {y:.1f}")
+        pen = True
+    return " ".join(parts)
+
+
+def _whirl_masks(forward: np.ndarray):
+    fw, bw = forward.copy(), ~forward
+    fw[1:] |= forward[:-1]
+    bw[1:] |= ~forward[:-1]
+    return fw, bw
+
+
+def _swatch(colour: str, dash: str, width: float = 2.0, opacity: float = 1.0,
+            marker: bool = False) -> str:
+    mark = ('<circle cx="18" cy="6" r="3.5" fill="none" stroke="#000"/>' if marker else
+            f'<line x1="1" y1="6" x2="35" y2="6" stroke="{colour}" stroke-width="{width}" '
+            f'stroke-dasharray="{dash}" stroke-opacity="{opacity}"/>')
+    return f'<svg width="36" height="12" aria-hidden="true">{mark}</svg>'
+
+
+def campbell_svg(sweep: Sweep, *, engine_orders: Sequence[int] = (),
+                 resonances: Sequence[Resonance] = (), uncoupled: dict | None = None,
+                 operating_range_rad_s: tuple[float, float] | None = None,
+                 max_frequency_hz: float | None = None) -> tuple[str, str]:
+    """The interactive Campbell diagram as inline SVG, and its legend as HTML.
+
+    Parameters
+    ----------
+    sweep : Sweep
+        The coupled Campbell sweep.
+    engine_orders, resonances, uncoupled, operating_range_rad_s, max_frequency_hz
+        As :func:`bladeshaft.plot.campbell_diagram`.
+
+    Returns
+    -------
+    svg, legend : str
+        The ``<svg id="campbell-svg">`` element and a ``<ul class="legend">``.
+    """
+    speed = np.asarray(sweep.speed_rad_s, float)
+    top = 1.05 * float(np.nanmax(sweep.frequency_hz, initial=1.0))
+    if max_frequency_hz is not None:
+        top = min(top, float(max_frequency_hz))
+    fr = _Frame(float(speed[0]), float(speed[-1]), top)
+    out = [f'<svg id="campbell-svg" width="{_WIDTH}" '
+           f'height="{_HEIGHT}" viewBox="0 0 {_WIDTH} {_HEIGHT}" role="img" '
+           f'aria-label="Campbell diagram">',
+           f'<defs><clipPath id="plot-area"><rect x="{_LEFT}" y="{_TOP}" width="{fr.w}" '
+           f'height="{fr.h}"/></clipPath></defs>']
+    legend = []
+    # grid, ticks and labels
+    for v in _ticks(fr.x0, fr.x1):
+        x = fr.x(v)
+        out.append(f'<line x1="{x:.1f}" y1="{_TOP}" x2="{x:.1f}" y2="{_TOP + fr.h}" '
+                   'stroke="#e6e6e6"/>')
+        out.append(f'<text x="{x:.1f}" y="{_TOP + fr.h + 16}" text-anchor="middle">'
+                   f'{v:g}</text>')
+    for v in _ticks(fr.x0 * RPM_PER_RAD_S, fr.x1 * RPM_PER_RAD_S):
+        x = fr.x(v / RPM_PER_RAD_S)
+        out.append(f'<line x1="{x:.1f}" y1="{_TOP - 4}" x2="{x:.1f}" y2="{_TOP}" '
+                   'stroke="#222"/>')
+        out.append(f'<text x="{x:.1f}" y="{_TOP - 8}" text-anchor="middle">{v:g}</text>')
+    for v in _ticks(0.0, top):
+        y = fr.y(v)
+        out.append(f'<line x1="{_LEFT}" y1="{y:.1f}" x2="{_LEFT + fr.w}" y2="{y:.1f}" '
+                   'stroke="#e6e6e6"/>')
+        out.append(f'<text x="{_LEFT - 6}" y="{y + 4:.1f}" text-anchor="end">{v:g}</text>')
+    out.append(f'<text x="{_LEFT + fr.w / 2:.0f}" y="{_HEIGHT - 12}" text-anchor="middle">'
+               'spin speed Ω [rad/s]</text>')
+    out.append(f'<text x="{_LEFT + fr.w / 2:.0f}" y="{_TOP - 26}" text-anchor="middle">'
+               'spin speed [rpm]</text>')
+    out.append(f'<text transform="translate(16 {_TOP + fr.h / 2:.0f}) rotate(-90)" '
+               f'text-anchor="middle">natural frequency [Hz] ({_e(sweep.frame)} frame)'
+               '</text>')
+    out.append('<g clip-path="url(#plot-area)">')
+    if operating_range_rad_s is not None:
+        lo, hi = (float(v) for v in fr.x(operating_range_rad_s))
+        out.append(f'<rect x="{lo:.1f}" y="{_TOP}" width="{hi - lo:.1f}" height="{fr.h}" '
+                   'fill="#ffa500" fill-opacity="0.1"/>')
+        legend.append(f'<li><svg width="36" height="12"><rect width="34" height="10" '
+                      f'fill="#ffa500" fill-opacity="0.25"/></svg>operating range '
+                      f'{operating_range_rad_s[0]:g}-{operating_range_rad_s[1]:g} rad/s</li>')
+    for name, other in (uncoupled or {}).items():
+        colour, style = UNCOUPLED_STYLES.get(name, ("#8c8c8c", ":"))
+        dash = svg_dasharray(style)
+        d = " ".join(_path(fr.x(other.speed_rad_s), fr.y(other.frequency_hz[:, j]))
+                     for j in range(other.n_modes))
+        out.append(f'<path d="{d}" fill="none" stroke="{colour}" stroke-width="1" '
+                   f'stroke-dasharray="{dash}"/>')
+        legend.append(f'<li>{_swatch(colour, dash, 1.0)}uncoupled: {_e(name)}</li>')
+    if engine_orders:
+        for k in engine_orders:
+            s_end = min(fr.x1, top * 2 * math.pi / k)
+            x0, x1 = fr.x([fr.x0, s_end])
+            y0, y1 = fr.y([k * fr.x0 / (2 * math.pi), k * s_end / (2 * math.pi)])
+            out.append(f'<line x1="{x0:.1f}" y1="{y0:.1f}" x2="{x1:.1f}" y2="{y1:.1f}" '
+                       f'stroke="{ENGINE_ORDER_COLOUR}" stroke-width="0.7" '
+                       'stroke-opacity="0.6"/>')
+            out.append(f'<text x="{x1 - 2:.1f}" y="{y1 + 12:.1f}" text-anchor="end" '
+                       f'font-size="10">{k}EO</text>')
+        legend.append(f'<li>{_swatch(ENGINE_ORDER_COLOUR, "", 0.8, 0.6)}engine orders '
+                      'kΩ (kEO)</li>')
+    legend.append(f'<li>{_swatch("#444", "")}forward whirl (solid)</li>')
+    legend.append(f'<li>{_swatch("#444", svg_dasharray("--"))}backward whirl (dashed)</li>')
+    names = sweep.curve_labels() if sweep.mass is not None else [""] * sweep.n_modes
+    labels = sweep.label if sweep.mass is not None else np.full(sweep.frequency_hz.shape, "")
+    points, unstable = [], []
+    curve_items = []
+    for j in range(sweep.n_modes):
+        f = sweep.frequency_hz[:, j]
+        if np.nanmin(f) > top:
+            continue
+        colour, fw_style, bw_style = curve_style(j)
+        forward = sweep.forward_fraction[:, j] >= 0.5
+        for mask, style in zip(_whirl_masks(forward), (fw_style, bw_style), strict=True):
+            if np.count_nonzero(mask) >= 2:
+                d = _path(fr.x(speed), fr.y(np.where(mask, f, np.nan)))
+                out.append(f'<path class="curve" data-curve="{j + 1}" d="{d}" fill="none" '
+                           f'stroke="{colour}" stroke-width="1.8" '
+                           f'stroke-dasharray="{svg_dasharray(style)}"/>')
+        if np.any(sweep.unstable[:, j]):
+            unstable.append(_path(fr.x(speed), fr.y(np.where(sweep.unstable[:, j], f, np.nan))))
+        main = fw_style if np.mean(forward) >= 0.5 else bw_style
+        curve_items.append(f'<li data-curve="{j + 1}">{_swatch(colour, svg_dasharray(main))}'
+                           f'{j + 1}: {_e(names[j])}</li>')
+        for k in range(speed.size):
+            if f[k] > top:
+                continue
+            growth = float(sweep.growth_rate_1_s[k, j])
+            whirl = "forward" if forward[k] else "backward"
+            title = (f"mode {j + 1} ({labels[k, j]}): {_g(speed[k])} rad/s "
+                     f"({_g(speed[k] * RPM_PER_RAD_S)} rpm), {_g(f[k])} Hz, {whirl} whirl, "
+                     f"growth rate {_g(growth, 3)} 1/s")
+            points.append(
+                f'<circle class="pt" cx="{float(fr.x(speed[k])):.1f}" '
+                f'cy="{float(fr.y(f[k])):.1f}" r="4.5" data-mode="{j + 1}" '
+                f'data-label="{_e(labels[k, j])}" data-speed="{float(speed[k])!r}" '
+                f'data-rpm="{float(speed[k] * RPM_PER_RAD_S)!r}" '
+                f'data-frequency="{float(f[k])!r}" data-whirl="{whirl}" '
+                f'data-growth="{growth!r}" data-unstable="{int(sweep.unstable[k, j])}" '
+                f'data-colour="{colour}" data-speed-text="{_g(speed[k])}" '
+                f'data-rpm-text="{_g(speed[k] * RPM_PER_RAD_S)}" '
+                f'data-frequency-text="{_g(f[k])}" data-growth-text="{_g(growth, 3)}">'
+                f'<title>{_e(title)}</title></circle>')
+    if unstable:
+        out.append(f'<path d="{" ".join(unstable)}" fill="none" stroke="{UNSTABLE_COLOUR}" '
+                   'stroke-width="5" stroke-opacity="0.45" stroke-linecap="round"/>')
+        legend.append(f'<li>{_swatch(UNSTABLE_COLOUR, "", 5, 0.45)}unstable</li>')
+    shown = [r for r in resonances if r.frequency_hz <= top]
+    for r in shown:
+        out.append(f'<circle cx="{float(fr.x(r.speed_rad_s)):.1f}" '
+                   f'cy="{float(fr.y(r.frequency_hz)):.1f}" r="3.5" fill="none" '
+                   'stroke="#000"/>')
+    if shown:
+        legend.append(f'<li>{_swatch("", "", marker=True)}resonance</li>')
+    out.append("</g>")
+    out.append(f'<rect x="{_LEFT}" y="{_TOP}" width="{fr.w}" height="{fr.h}" fill="none" '
+               'stroke="#222"/>')
+    out.append('<circle id="hover-marker" r="6" fill="none" stroke-width="2" '
+               'visibility="hidden" pointer-events="none"/>')
+    out.append('<g id="points">' + "".join(points) + "</g>")
+    out.append("</svg>")
+    return "\n".join(out), '<ul class="legend">' + "".join(legend + curve_items) + "</ul>"
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence], *, text_columns=(),
+           row_class=None) -> str:
+    head = "".join(f'<th class="{"text" if i in text_columns else ""}">{_e(h)}</th>'
+                   for i, h in enumerate(header))
+    body = []
+    for n, row in enumerate(rows):
+        cls = row_class(n) if row_class else ""
+        cells = "".join(f'<td class="{"text" if i in text_columns else ""}">{_e(c)}</td>'
+                        for i, c in enumerate(row))
+        body.append(f'<tr class="{cls}">{cells}</tr>')
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+def _summary(result: AnalysisResult, document: dict) -> str:
+    spec = result.spec
+    disk, shaft, an = spec.rotor.disk, spec.rotor.shaft, spec.analysis
+    speeds = an.speeds_rad_s
+    rows = [
+        ("model file", Path(spec.path).name),
+        ("blades", disk.n_blades),
+        ("ND = 1 mode pairs", disk.n_modes),
+        ("hub-clamped ND = 1 frequencies at rest [Hz]",
+         ", ".join(_g(f) for f in disk.frequency_hz)),
+        ("disk mass [kg]", _g(disk.total_mass_kg)),
+        ("polar / diametral inertia [kg m²]",
+         f"{_g(disk.polar_inertia_kg_m2)} / {_g(disk.diametral_inertia_kg_m2)}"),
+        ("shaft", shaft.kind + (f", EI = {_g(shaft.ei_n_m2)} N m², length "
+                                f"{_g(shaft.length_m)} m" if shaft.kind == "cantilever" else "")),
+        ("frame", an.frame),
+        ("speeds", f"{speeds.size} from {_g(speeds[0])} to {_g(speeds[-1])} rad/s "
+                   f"({_g(speeds[0] * RPM_PER_RAD_S)} to {_g(speeds[-1] * RPM_PER_RAD_S)} "
+                   "rpm)"),
+        ("coupled modes", result.campbell.n_modes),
+        ("Coriolis / centrifugal stiffening",
+         f"{an.coriolis} / {an.centrifugal_stiffening} ({an.stiffening_source})"),
+        ("engine orders", ", ".join(str(k) for k in an.engine_orders) or "none"),
+    ]
+    if an.operating_range_rad_s is not None:
+        lo, hi = an.operating_range_rad_s
+        rows.append(("operating range", f"{_g(lo)}-{_g(hi)} rad/s ({_g(lo * RPM_PER_RAD_S)}-"
+                                        f"{_g(hi * RPM_PER_RAD_S)} rpm)"))
+    if getattr(an, "max_frequency_hz", None) is not None:
+        rows.append(("frequency axis cap [Hz]", _g(an.max_frequency_hz)))
+    return _table(("quantity", "value"), rows, text_columns=(0, 1))
+
+
+def _figures(paths: Sequence[Path]) -> str:
+    items = []
+    for path in paths:
+        if Path(path).name == "campbell.png":
+            continue  # drawn interactively above
+        data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
+        items.append(f'<figure><img alt="{_e(Path(path).name)}" '
+                     f'src="data:image/png;base64,{data}"><figcaption>{_e(Path(path).name)}'
+                     "</figcaption></figure>")
+    return "\n".join(items) or "<p>No figures were drawn (<code>--no-plots</code>).</p>"
+
+
+def report_html(result: AnalysisResult, document: dict, *, figures: Sequence[Path] = (),
+                mode_shape_files: Sequence[Path] = (), warnings: Sequence[str] = (),
+                files: Sequence[str] = ()) -> str:
+    """The report page as a string (module docstring).
+
+    Parameters
+    ----------
+    result : AnalysisResult
+    document : dict
+        Its ``results.json`` document (provenance, resonances).
+    figures : sequence of Path
+        PNG files to embed.
+    mode_shape_files : sequence of Path
+        Mode-shape files written (listed).
+    warnings : sequence of str
+        Warnings raised during the run.
+    files : sequence of str
+        Names of the files in the output folder.
+    """
+    spec, sweep, an = result.spec, result.campbell, result.spec.analysis
+    prov = document.get("provenance", {})
+    provenance = (f"bladeshaft {_e(prov.get('version', ''))}, {_e(prov.get('created_utc', ''))}"
+                  f"; model file <code>{_e(prov.get('model_file', spec.path))}</code> "
+                  f"(SHA-256 {_e(str(prov.get('model_sha256') or '')[:16])}...)"
+                  + (f"; command <code>{_e(prov['command'])}</code>" if prov.get("command")
+                     else ""))
+    unstable = sweep.unstable
+    if unstable.any():
+        curves = sorted({int(j) + 1 for j in np.nonzero(unstable)[1]})
+        speeds = sweep.speed_rad_s[np.nonzero(unstable.any(axis=1))[0]]
+        status = (f'<div class="status bad">UNSTABLE: mode(s) {", ".join(map(str, curves))} '
+                  f"grow between {_g(speeds.min())} and {_g(speeds.max())} rad/s.</div>")
+    else:
+        status = ('<div class="status ok">Stable at every speed: no growth rate exceeds the '
+                  "solve's error bound.</div>")
+    svg, legend = campbell_svg(
+        sweep, engine_orders=an.engine_orders, resonances=result.resonances,
+        uncoupled=dict(result.uncoupled.items()),
+        operating_range_rad_s=an.operating_range_rad_s,
+        max_frequency_hz=getattr(an, "max_frequency_hz", None))
+    operating = an.operating_range_rad_s
+    res_rows = [(r.mode, r.label, r.order, _g(r.speed_rad_s, 5),
+                 _g(r.speed_rad_s * RPM_PER_RAD_S, 5), _g(r.frequency_hz, 5), r.whirl,
+                 "" if operating is None else
+                 ("yes" if operating[0] <= r.speed_rad_s <= operating[1] else "no"))
+                for r in result.resonances]
+    in_range = [row[-1] == "yes" for row in res_rows]
+    resonances = (_table(("mode", "label", "engine order", "speed [rad/s]", "speed [rpm]",
+                          "frequency [Hz]", "whirl", "in operating range"), res_rows,
+                         text_columns=(1, 6), row_class=lambda n: "in-range" if in_range[n]
+                         else "") if res_rows else "<p>No engine-order crossing.</p>")
+    margins = ""
+    if result.margins:
+        margins = "<h2>Interference margins</h2>" + _table(
+            ("speed [rad/s]", "engine order", "nodal diameter", "family", "frequency [Hz]",
+             "excitation [Hz]", "margin [%]"),
+            [(_g(m.speed_rad_s), m.order, m.nodal_diameter, m.family, _g(m.frequency_hz, 5),
+              _g(m.excitation_hz, 5), f"{m.margin_percent:+.2f}") for m in result.margins])
+    warn = ("<ul class=\"warnings\">" + "".join(f"<li>{_e(w)}</li>" for w in warnings)
+            + "</ul>") if warnings else "<p>None.</p>"
+    modes = ""
+    if mode_shape_files:
+        names = sorted(Path(p).name for p in mode_shape_files
+                       if not re.search(r"_\d{3}\.vtu$", Path(p).name))  # not the frames
+        modes = ("<h2>Mode shapes (ParaView)</h2><p>In <code>mode_shapes/</code>: open a "
+                 "<code>.pvd</code> file and play it (one whirl period), or a "
+                 "<code>.vtu</code> file for the complex mode; apply <em>Warp By "
+                 "Vector</em> with <code>displacement</code>.</p><ul>"
+                 + "".join(f"<li><code>{_e(n)}</code></li>" for n in names) + "</ul>")
+    template = Template(resources.files("bladeshaft").joinpath("templates", "report.html")
+                        .read_text(encoding="utf-8"))
+    from . import __version__
+
+    return template.substitute(
+        version=_e(__version__),
+        title=_e(f"bladeshaft report: {Path(spec.path).name}"),
+        provenance=provenance, status=status, summary=_summary(result, document),
+        frame=_e(sweep.frame), campbell_svg=svg, legend=legend, resonances=resonances,
+        margins=margins, warnings=warn, figures=_figures(figures), mode_shapes=modes,
+        files="<p>" + ", ".join(f"<code>{_e(f)}</code>" for f in files) + "</p>")
+
+
+def write_report(path: str | Path, result: AnalysisResult, document: dict, *,
+                 figures: Sequence[Path] = (), mode_shape_files: Sequence[Path] = (),
+                 warnings: Sequence[str] = ()) -> Path:
+    """Write :func:`report_html` to ``path`` (UTF-8); lists the files beside it."""
+    path = Path(path)
+    files = sorted({p.name for p in path.parent.iterdir() if not p.name.startswith(".")}
+                   | {path.name})
+    path.write_text(report_html(result, document, figures=figures,
+                                mode_shape_files=mode_shape_files, warnings=warnings,
+                                files=files), encoding="utf-8")
+    return path

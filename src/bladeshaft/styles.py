@@ -1,0 +1,60 @@
+"""How curves are told apart, shared by the figures (matplotlib) and the HTML report (SVG).
+
+Every tracked curve of a figure gets its own colour from :data:`CURVE_COLOURS` (no grey,
+red or black: those mark the uncoupled curves, unstable stretches and engine orders);
+its forward-whirl points are drawn with the first line style of its cycle, its backward
+ones with the second. Curve ``j`` uses colour ``j mod C`` and the style pair of cycle
+``j // C`` from :data:`WHIRL_STYLES`, so no (colour, line style) pair repeats within a
+figure. Plain strings, no matplotlib: this module is imported by the report too.
+"""
+
+from __future__ import annotations
+
+__all__ = ["CURVE_COLOURS", "WHIRL_STYLES", "UNCOUPLED_STYLES", "ENGINE_ORDER_COLOUR",
+           "UNSTABLE_COLOUR", "curve_style", "svg_dasharray", "SVG_DASHES"]
+
+CURVE_COLOURS = (
+    # tab10 without its red and grey, then the light partners of the same hues (tab20)
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#bcbd22", "#17becf",
+    "#aec7e8", "#ffbb78", "#98df8a", "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5",
+)
+"""Colours of the tracked curves, in order."""
+
+WHIRL_STYLES = (("-", "--"), ("-.", ":"), ((0, (5, 1, 1, 1, 1, 1)), (0, (1, 3))))
+"""(forward, backward) line styles of each cycle through :data:`CURVE_COLOURS`."""
+
+UNCOUPLED_STYLES = {
+    "flexible disk, rigid shaft": ("#8c8c8c", ":"),
+    "rigid disk, flexible shaft": ("#8c8c8c", "-."),
+}
+"""(colour, line style) of the uncoupled systems, whatever their whirl: thin grey."""
+
+ENGINE_ORDER_COLOUR = "#000000"
+"""Engine-order lines: thin black, solid, each labelled ``kEO``."""
+
+UNSTABLE_COLOUR = "#ff0000"
+"""Unstable stretches: a thick, translucent red overlay."""
+
+SVG_DASHES = {"-": "", "--": "6 4", "-.": "6 3 1.5 3", ":": "1.5 3"}
+"""SVG ``stroke-dasharray`` of the named matplotlib line styles."""
+
+
+def curve_style(j: int) -> tuple[str, object, object]:
+    """``(colour, forward style, backward style)`` of tracked curve ``j`` (0-based).
+
+    Past the cycles of :data:`WHIRL_STYLES` each further cycle ``c`` gets its own dash
+    patterns (``(2c, 2)`` forward, ``(1, c)`` backward, in points), so no pair repeats.
+    """
+    cycle, k = divmod(int(j), len(CURVE_COLOURS))
+    if cycle < len(WHIRL_STYLES):
+        forward, backward = WHIRL_STYLES[cycle]
+    else:
+        forward, backward = (0, (2 * cycle, 2)), (0, (1, cycle))
+    return CURVE_COLOURS[k], forward, backward
+
+
+def svg_dasharray(style) -> str:
+    """SVG ``stroke-dasharray`` of a matplotlib line style (a name or ``(0, dashes)``)."""
+    if isinstance(style, str):
+        return SVG_DASHES[style]
+    return " ".join(f"{v:g}" for v in style[1])
