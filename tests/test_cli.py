@@ -113,7 +113,7 @@ def test_every_expected_failure_is_one_line_not_a_traceback(model_path, tmp_path
     from bladeshaft import analysis
     from bladeshaft.errors import SolverError
 
-    def failing(spec, **kwargs):
+    def failing(spec):
         raise SolverError("eigen solve: the mass matrix is not positive definite")
 
     monkeypatch.setattr(analysis, "campbell_step", failing)

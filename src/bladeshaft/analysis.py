@@ -308,7 +308,8 @@ def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> An
     """
     def step(label: str, stage: str, fn, *args):
         start = time.perf_counter()
-        out = fn(*args, progress=_stage(progress, stage))
+        # without a callback, the step is called exactly as before progress existed
+        out = fn(*args) if progress is None else fn(*args, progress=_stage(progress, stage))
         if log is not None and time.perf_counter() - start > 1.0:
             log(f"  {label}: {time.perf_counter() - start:.1f} s")
         return out

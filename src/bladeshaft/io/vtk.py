@@ -216,6 +216,25 @@ def _slug(label: str) -> str:
     return re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_")
 
 
+def _write_vtu(path: Path, mesh, field_data: dict[str, float]) -> None:
+    """``meshio.write`` as VTU, then the field data (which meshio's VTU writer drops).
+
+    Each value becomes a one-tuple ASCII ``Float64`` array of the grid's ``FieldData``,
+    which ParaView shows and ``meshio.read`` reads back.
+    """
+    import meshio
+
+    meshio.write(path, mesh, file_format="vtu")
+    arrays = "".join(f'<DataArray type="Float64" Name={quoteattr(name)} NumberOfTuples="1" '
+                     f'format="ascii">{float(value)!r}</DataArray>\n'
+                     for name, value in field_data.items())
+    text = path.read_text(encoding="utf-8")
+    head, sep, tail = text.partition("<UnstructuredGrid>\n")
+    if not sep:
+        raise RuntimeError(f"{path}: no <UnstructuredGrid> element written by meshio")
+    path.write_text(f"{head}{sep}<FieldData>\n{arrays}</FieldData>\n{tail}", encoding="utf-8")
+
+
 def _pvd(path: Path, frames: list[tuple[float, str]]) -> None:
     rows = "\n".join(f'    <DataSet timestep="{t!r}" group="" part="0" file={quoteattr(f)}/>'
                      for t, f in frames)
@@ -272,12 +291,10 @@ def write_mode_shapes(out_dir: str | Path, result: AnalysisResult, *,
                     np.ones(n_line - 1, dtype=np.int32)]
             frequency = float(sweep.frequency_hz[k, j])
             label = str(sweep.label[k, j])
-            info = {"mode": np.array([mode]), "speed_rad_s": np.array([sweep.speed_rad_s[k]]),
-                    "frequency_hz": np.array([frequency]),
-                    "growth_rate_1_s": np.array([sweep.growth_rate_1_s[k, j]]),
-                    "forward_fraction": np.array([sweep.forward_fraction[k, j]]),
-                    "amplitude_scale": np.array([abs(factor)]),
-                    "phase_rad": np.array([np.angle(factor)])}
+            info = {"mode": mode, "speed_rad_s": sweep.speed_rad_s[k],
+                    "frequency_hz": frequency, "growth_rate_1_s": sweep.growth_rate_1_s[k, j],
+                    "forward_fraction": sweep.forward_fraction[k, j],
+                    "amplitude_scale": abs(factor), "phase_rad": np.angle(factor)}
             stem = f"{float(sweep.speed_rad_s[k]):g}rad_s_mode{mode:02d}_{_slug(label)}"
             index = np.concatenate([mesh.point_index, np.full(n_line, -1)]).astype(np.int64)
             complex_mode = meshio.Mesh(
@@ -286,9 +303,9 @@ def write_mode_shapes(out_dir: str | Path, result: AnalysisResult, *,
                             "displacement_imag": amplitude.imag,
                             "amplitude": np.linalg.norm(amplitude, axis=1),
                             "disk_point_index": index},
-                cell_data={"part": part}, field_data={**info, "time_s": np.array([0.0])})
+                cell_data={"part": part})
             path = folder / f"{stem}.vtu"
-            meshio.write(path, complex_mode, file_format="vtu")
+            _write_vtu(path, complex_mode, {**info, "time_s": 0.0})
             written.append(path)
             frame_files = []
             if request.frames and frequency > 0:
@@ -296,10 +313,9 @@ def write_mode_shapes(out_dir: str | Path, result: AnalysisResult, *,
                     t = f / (request.frames * frequency)
                     shape = (amplitude * np.exp(2j * np.pi * f / request.frames)).real
                     frame = meshio.Mesh(points, cells, point_data={"displacement": shape},
-                                        cell_data={"part": part},
-                                        field_data={**info, "time_s": np.array([t])})
+                                        cell_data={"part": part})
                     name = f"{stem}_{f:03d}.vtu"
-                    meshio.write(folder / name, frame, file_format="vtu")
+                    _write_vtu(folder / name, frame, {**info, "time_s": t})
                     written.append(folder / name)
                     frame_files.append((t, name))
                 _pvd(folder / f"{stem}.pvd", frame_files)
