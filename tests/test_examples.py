@@ -52,6 +52,9 @@ def test_main_job_writes_its_outputs(main_job):
     if name == "e3_fan":
         assert (out / "convergence_strips.png").exists()
         assert (out / "interference_400rad_s.png").exists()
+    for data in ("campbell.nc", "campbell.csv", "report.html", "mode_shapes/index.csv"):
+        assert (out / data).stat().st_size > 200, data
+    assert len(list((out / "mode_shapes").glob("*.pvd"))) == (3 if name == "e3_fan" else 2)
 
 
 def test_conservative_rotor_is_stable_with_double_roots_at_rest(main_job):

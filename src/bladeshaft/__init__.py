@@ -15,10 +15,13 @@ Layers, each importing only those below it (SI units throughout):
   (a disk's rotating-frame integrals), ``disk`` (the bladed disk's modal model), ``model``
   (shaft support, rotor), ``assembly`` (M, C, K and their speed polynomials), ``solve``
   (complex modes, whirl, stability), ``sweep`` (Campbell and stiffness sweeps, tracking),
-  ``resonance`` (engine-order crossings, interference margins);
+  ``resonance`` (engine-order crossings, interference margins), ``character`` (what a
+  mode is: its energy split between shaft and disk pairs, a label such as "disk 2 FW");
 - disk front ends: ``truss`` (lumped trusses), ``fe`` (the built-in FE bladed disk);
-- application: ``io`` (model file, disk.npz, results), ``analysis`` (the main job's steps),
-  ``plot`` (every figure), ``cli`` (command line).
+- application: ``io`` (model file, disk.npz, results; labelled data as xarray / netCDF /
+  CSV; ParaView mode shapes), ``analysis`` (the main job's steps), ``styles`` (how curves
+  are told apart), ``plot`` (every figure), ``report`` (the HTML report), ``cli`` (command
+  line, progress bars).
 """
 
 from .assembly import Matrices, assemble

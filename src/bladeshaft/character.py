@@ -158,7 +158,12 @@ def mode_labels(split: EnergySplit, forward_fraction: np.ndarray) -> np.ndarray:
 
 
 def curve_labels(labels: np.ndarray) -> list[str]:
-    """One label per tracked curve: the one it carries at most of its points.
+    """One label per tracked curve, for a legend.
+
+    A curve that is the same thing at both ends of the sweep gets the label it carries at
+    most of its points (ties to the one met first); a curve that changes character
+    through a veering (a shaft mode at a soft shaft turning into a disk mode at a stiff
+    one) gets ``"first -> last"``, written with an arrow ``→``.
 
     Parameters
     ----------
@@ -168,11 +173,14 @@ def curve_labels(labels: np.ndarray) -> list[str]:
     Returns
     -------
     list of str
-        Ties go to the label met first along the curve.
     """
     out = []
     for column in np.asarray(labels).T:
-        counts = Counter(column.tolist())
+        values = column.tolist()
+        if values[0] != values[-1]:
+            out.append(f"{values[0]} \u2192 {values[-1]}")
+            continue
+        counts = Counter(values)
         top = max(counts.values())
-        out.append(next(label for label in column.tolist() if counts[label] == top))
+        out.append(next(label for label in values if counts[label] == top))
     return out

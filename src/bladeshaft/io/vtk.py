@@ -23,7 +23,7 @@ the same stub at rest.
 **Fields.** With ``x`` the mode's coordinates (``Sweep.vectors``, unit mass norm) the
 complex displacement of disk point ``p`` is ``A_p = c * disk.fields[p] @ x``, of the
 shaft line ``c * H @ x_hub``; the one complex factor ``c = s exp(i phase)`` scales the
-mode for display (the largest ``|A_p|`` is 5 % of the model's size: the disk's outer
+mode for display (the largest ``|A_p|`` is 10 % of the model's size: the disk's outer
 radius or the shaft's length, whichever is larger) and turns its phase so that the
 phase-0 deflection is the largest. Point data of the complex mode: ``displacement``
 (``Re A``, the phase-0 deflection: use ParaView's *Warp By Vector*),
@@ -68,7 +68,7 @@ __all__ = ["AnnulusMesh", "annulus_mesh", "shaft_line", "mode_displacement",
 MODE_SHAPES_FOLDER = "mode_shapes"
 """Sub-folder of the output folder holding the mode-shape files."""
 
-DISPLAY_FRACTION = 0.05
+DISPLAY_FRACTION = 0.1
 """Largest displacement of a written mode, as a fraction of the model's size."""
 
 VTK_HEX_ORDER = (0, 3, 6, 2, 1, 5, 7, 4)
