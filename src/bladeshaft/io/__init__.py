@@ -1,4 +1,4 @@
-"""File formats: the TOML model file with its NPZ disk data, and results (JSON, CSV, netCDF, VTU)."""
+"""File formats: the model file (TOML, NPZ disk data) and results (JSON, CSV, netCDF, VTU)."""
 
 from .disk_npz import load_disk_npz, save_disk_npz
 from .model_file import (
