@@ -220,6 +220,8 @@ def build_disk(
         raise ModelError(f"params must be a BladedDiskParams; got {type(params).__name__}")
     total = 4 + int(geometric_stiffness) + int(params.blade is not None)
     done = 0
+    if progress is not None:
+        progress(done, total)
 
     def step():
         nonlocal done
