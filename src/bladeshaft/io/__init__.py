@@ -1,4 +1,4 @@
-"""File formats: the TOML model file with its NPZ disk data, and results (JSON, CSV)."""
+"""File formats: the model file (TOML, NPZ disk data) and results (JSON, CSV, netCDF, VTU)."""
 
 from .disk_npz import load_disk_npz, save_disk_npz
 from .model_file import (
@@ -6,6 +6,7 @@ from .model_file import (
     ConvergenceSpec,
     InterferenceSpec,
     ModelFile,
+    ModeShapesSpec,
     StiffnessSweepSpec,
     load_model,
 )
@@ -16,6 +17,7 @@ __all__ = [
     "ConvergenceSpec",
     "InterferenceSpec",
     "ModelFile",
+    "ModeShapesSpec",
     "StiffnessSweepSpec",
     "load_disk_npz",
     "load_model",

@@ -22,12 +22,15 @@
 
     [analysis]
     speeds_rad_s = [0.0, 100.0, 200.0]   # or {start = 0.0, stop = 600.0, num = 61}
+                                # or speeds_rpm = [...] (exactly one of the two; so for
+                                # every speed list and range below: *_rad_s or *_rpm)
     frame = "fixed"             # or "rotating" (rigid shaft only)
     coriolis = true
     centrifugal_stiffening = true
     stiffening_source = "auto"  # "auto" | "strips" | "geometric_stiffness" | "none"
     engine_orders = 6           # resonances with k * Omega for k = 1..6 (or a list)
     operating_range_rad_s = [300.0, 500.0]   # optional: shaded, resonances in it flagged
+    max_frequency_hz = 400.0    # optional: top of the frequency axis of every figure
 
     [stiffness_sweep]           # optional: frequencies against shaft stiffness
     speeds_rad_s = [0.0, 400.0]
@@ -44,6 +47,11 @@
     [interference]              # optional, FE disks: ZZENF diagram of every nodal diameter
     speeds_rad_s = [0.0, 400.0] # rotating frame, hub clamped, prestress, no Coriolis
     n_modes = 4                 # mode families per nodal diameter
+
+    [mode_shapes]               # optional: coupled mode shapes for ParaView (VTU, PVD)
+    speeds_rad_s = [400.0]      # speeds of the Campbell sweep (analysis.speeds_*)
+    modes = [1, 2, 3]           # tracked curves (the "mode" of campbell.csv and figures)
+    frames = 24                 # frames per whirl period of the animation (0: none)
 
 A whole rotor (a shaft of stations on bearings carrying several disks) replaces ``[disk]``
 by ``[[disk]]`` tables and adds ``[[bearing]]`` tables::
@@ -102,8 +110,8 @@ from ..shaft import COEFFICIENTS, BeamShaft, Bearing, MatrixShaft, RigidDisk, lo
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
-__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec", "ModelFile",
-           "load_model"]
+__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec",
+           "ModeShapesSpec", "ModelFile", "load_model"]
 
 _SECTIONS = {
     "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance", "import"},
@@ -112,19 +120,25 @@ _SECTIONS = {
               "outer_diameter_m", "inner_diameter_m", "youngs_modulus_pa", "shear_modulus_pa",
               "density_kg_m3", "shear"},
     "bearing": {"station", *COEFFICIENTS, "speeds_rad_s", "clamped"},
-    "analysis": {"speeds_rad_s", "frame", "coriolis", "centrifugal_stiffening",
-                 "stiffening_source", "engine_orders", "operating_range_rad_s", "n_modes"},
-    "stiffness_sweep": {"speeds_rad_s", "scale", "n_modes", "coriolis"},
-    "convergence": {"speed_rad_s", "strips"},
-    "interference": {"speeds_rad_s", "n_modes"},
+    "analysis": {"speeds_rad_s", "speeds_rpm", "frame", "coriolis", "centrifugal_stiffening",
+                 "stiffening_source", "engine_orders", "operating_range_rad_s",
+                 "operating_range_rpm", "max_frequency_hz", "n_modes"},
+    "stiffness_sweep": {"speeds_rad_s", "speeds_rpm", "scale", "n_modes", "coriolis"},
+    "convergence": {"speed_rad_s", "speed_rpm", "strips"},
+    "interference": {"speeds_rad_s", "speeds_rpm", "n_modes"},
+    "mode_shapes": {"speeds_rad_s", "speeds_rpm", "modes", "frames"},
 }
+RAD_S_PER_RPM = np.pi / 30.0
+"""1 rpm in rad/s: ``*_rpm`` keys are converted with it on reading."""
+MAX_FRAMES = 360
+"""Most frames per whirl period of a mode-shape animation."""
 _REQUIRED_SECTIONS = ("shaft", "analysis")  # and [disk] for the single-station kinds
 STATION_SHAFT_KINDS = ("beam", "matrices")
 """``shaft.kind`` of a whole rotor (a shaft of stations, with [[bearing]] and [[disk]])."""
 _BEAM_KEYS = {"kind", "positions_m", "outer_diameter_m", "inner_diameter_m",
               "youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3", "shear"}
 _RIGID_DISK_KEYS = {"station", "mass", "polar_inertia", "diametral_inertia"}
-_SINGLE_DISK_ONLY = ("stiffness_sweep", "convergence", "interference")
+_SINGLE_DISK_ONLY = ("stiffness_sweep", "convergence", "interference", "mode_shapes")
 _SHAFT_INERTIA = ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2")
 _SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", *_SHAFT_INERTIA},
                "matrix": {"kind", "stiffness", "damping", *_SHAFT_INERTIA},
@@ -143,6 +157,7 @@ class Analysis:
     engine_orders: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     operating_range_rad_s: tuple[float, float] | None = None
     n_modes: int | None = None
+    max_frequency_hz: float | None = None
 
     @property
     def assembly_options(self) -> dict:
@@ -178,6 +193,25 @@ class InterferenceSpec:
     n_modes: int
 
 
+@dataclass(frozen=True)
+class ModeShapesSpec:
+    """The ``[mode_shapes]`` section: coupled mode shapes written for ParaView.
+
+    Attributes
+    ----------
+    speeds_rad_s : tuple of float
+        Speeds of the Campbell sweep at which the modes are written [rad/s].
+    modes : tuple of int
+        Tracked-curve numbers (1-based, the ``mode`` of ``campbell.csv``).
+    frames : int
+        Frames of the animation over one whirl period (0: the complex mode only).
+    """
+
+    speeds_rad_s: tuple[float, ...]
+    modes: tuple[int, ...]
+    frames: int = 24
+
+
 @dataclass(frozen=True, eq=False)
 class ModelFile:
     """A loaded model file: the rotor and what to compute."""
@@ -189,6 +223,7 @@ class ModelFile:
     convergence: ConvergenceSpec | None = None
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
+    mode_shapes: ModeShapesSpec | None = None
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -226,6 +261,20 @@ def _values(value, name: str, *, log: bool) -> np.ndarray:
     return np.array([as_float(v, name=f"{name}[{i}]") for i, v in enumerate(value)])
 
 
+def _speeds(table: dict, section: str, *, key: str = "speeds", required: bool = True):
+    """``KEY_rad_s`` or ``KEY_rpm`` (exactly one) of ``table`` in rad/s, or ``None``."""
+    rad, rpm = f"{key}_rad_s", f"{key}_rpm"
+    given = [k for k in (rad, rpm) if k in table]
+    if len(given) == 2:
+        raise ModelError(f"give {section}.{rad} or {section}.{rpm}, not both")
+    if not given:
+        if required:
+            raise ModelError(f"{section}.{rad} (or {section}.{rpm}) is required")
+        return None
+    values = _values(table[given[0]], f"{section}.{given[0]}", log=False)
+    return values * RAD_S_PER_RPM if given[0] == rpm else values
+
+
 def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> tuple[int, ...]:
     if not isinstance(value, list):
         raise ModelError(f"{name} must be a list of integers; got {value!r}")
@@ -235,7 +284,7 @@ def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> 
 
 # -- one parser per table ----------------------------------------------------------------
 def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
-          cache_dir: Path | None) -> tuple[BladedDisk, object | None]:
+          cache_dir: Path | None, progress=None) -> tuple[BladedDisk, object | None]:
     """``[disk]``: a disk.npz file, or the built-in FE generator (with its sub-tables)."""
     if not isinstance(table, dict):
         raise ModelError("[disk] must be a table")
@@ -250,7 +299,7 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
             raise ModelError(f"disk.generator must be 'fe'; got {table['generator']!r}")
         if "modes" in table:
             raise ModelError("give either disk.modes (a file) or disk.generator, not both")
-        return generated_disk(table, log=log, cache_dir=cache_dir, **options)
+        return generated_disk(table, log=log, cache_dir=cache_dir, progress=progress, **options)
     _check_keys(table, "disk")
     if not isinstance(table.get("modes"), str):
         raise ModelError("disk.modes must name the disk modes file (.npz, or an ANSYS cyclic "
@@ -317,24 +366,30 @@ def _engine_orders(value) -> tuple[int, ...]:
                                  maximum=MAX_ENGINE_ORDERS) + 1))
 
 
-def _operating_range(value) -> tuple[float, float] | None:
-    if value is None:
+def _operating_range(table: dict) -> tuple[float, float] | None:
+    keys = [k for k in ("operating_range_rad_s", "operating_range_rpm") if k in table]
+    if not keys:
         return None
+    if len(keys) == 2:
+        raise ModelError("give analysis.operating_range_rad_s or analysis.operating_range_rpm, "
+                         "not both")
+    key, value = keys[0], table[keys[0]]
     if not isinstance(value, list) or len(value) != 2:
-        raise ModelError(f"analysis.operating_range_rad_s must be [low, high]; got {value!r}")
-    low, high = (as_float(v, name="analysis.operating_range_rad_s", nonnegative=True)
-                 for v in value)
+        raise ModelError(f"analysis.{key} must be [low, high]; got {value!r}")
+    low, high = (as_float(v, name=f"analysis.{key}", nonnegative=True) for v in value)
     if not low < high:
-        raise ModelError(f"analysis.operating_range_rad_s must be [low, high] with "
-                         f"0 <= low < high; got {value!r}")
+        raise ModelError(f"analysis.{key} must be [low, high] with 0 <= low < high; got "
+                         f"{value!r}")
+    if key.endswith("_rpm"):
+        low, high = low * RAD_S_PER_RPM, high * RAD_S_PER_RPM
     return low, high
 
 
 def _analysis(table, rotor: Rotor) -> Analysis:
     """``[analysis]``: the Campbell sweep, the physics switches and the resonances."""
+    cap = table.get("max_frequency_hz")
     analysis = Analysis(
-        speeds_rad_s=_values(_required(table, "speeds_rad_s", "analysis"),
-                             "analysis.speeds_rad_s", log=False),
+        speeds_rad_s=_speeds(table, "analysis"),
         frame=as_choice(table.get("frame", "fixed"), name="analysis.frame", choices=FRAMES),
         coriolis=as_bool(table.get("coriolis", True), name="analysis.coriolis"),
         centrifugal_stiffening=as_bool(table.get("centrifugal_stiffening", True),
@@ -343,7 +398,9 @@ def _analysis(table, rotor: Rotor) -> Analysis:
                                     name="analysis.stiffening_source",
                                     choices=STIFFENING_SOURCES),
         engine_orders=_engine_orders(table.get("engine_orders", 6)),
-        operating_range_rad_s=_operating_range(table.get("operating_range_rad_s")),
+        operating_range_rad_s=_operating_range(table),
+        max_frequency_hz=None if cap is None else as_float(cap, name="analysis.max_frequency_hz",
+                                                           positive=True),
         n_modes=(None if "n_modes" not in table else
                  as_int(table["n_modes"], name="analysis.n_modes", minimum=1)),
     )
@@ -357,8 +414,7 @@ def _stiffness_sweep(table, rotor: Rotor, analysis: Analysis) -> StiffnessSweepS
     if rotor.shaft.is_rigid:
         raise ModelError("[stiffness_sweep] needs a flexible shaft (kind 'cantilever' or "
                          "'matrix')")
-    speeds = _values(_required(table, "speeds_rad_s", "stiffness_sweep"),
-                     "stiffness_sweep.speeds_rad_s", log=False)
+    speeds = _speeds(table, "stiffness_sweep")
     scale = _values(_required(table, "scale", "stiffness_sweep"), "stiffness_sweep.scale",
                     log=True)
     if np.any(scale <= 0):
@@ -377,8 +433,12 @@ def _convergence(table, rotor: Rotor, fe_params) -> ConvergenceSpec:
     """``[convergence]``: rotating frequencies against pairs kept, and strip breakdowns."""
     if rotor.disk.n_modes == 0:
         raise ModelError("[convergence] needs a disk with modes")
-    speed = as_float(_required(table, "speed_rad_s", "convergence"),
-                     name="convergence.speed_rad_s", nonnegative=True)
+    keys = [k for k in ("speed_rad_s", "speed_rpm") if k in table]
+    if len(keys) != 1:
+        raise ModelError("give convergence.speed_rad_s or convergence.speed_rpm (exactly one)")
+    speed = as_float(table[keys[0]], name=f"convergence.{keys[0]}", nonnegative=True)
+    if keys[0] == "speed_rpm":
+        speed *= RAD_S_PER_RPM
     strips = table.get("strips", [])
     if not isinstance(strips, list) or not all(isinstance(c, list) and len(c) == 2
                                                for c in strips):
@@ -397,8 +457,7 @@ def _interference(table, fe_params) -> InterferenceSpec:
     if fe_params is None:
         raise ModelError("[interference] needs the built-in FE disk (disk.generator = "
                          "'fe'): it solves every nodal diameter, not only ND = 1")
-    speeds = _values(_required(table, "speeds_rad_s", "interference"),
-                     "interference.speeds_rad_s", log=False)
+    speeds = _speeds(table, "interference")
     n = as_int(table.get("n_modes", 4), name="interference.n_modes", minimum=1)
     return InterferenceSpec(tuple(float(v) for v in speeds), n)
 
@@ -497,7 +556,8 @@ def _station_disk_table(table: dict, label: str, n_stations: int) -> tuple[int, 
     return station, "modes"
 
 
-def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path | None):
+def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path | None,
+                   progress=None):
     """``[[disk]]``: every table checked first, then the disks built (FE ones last)."""
     tables = _array_of_tables(tables, "disk")
     kinds = [_station_disk_table(t, f"[[disk]] #{i + 1}", n_stations)
@@ -514,7 +574,7 @@ def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path
                                          for k in ("polar_inertia", "diametral_inertia"))))
                 continue
             rest = {k: v for k, v in table.items() if k != "station"}
-            disk, _ = _disk(rest, base_dir, log, cache_dir)
+            disk, _ = _disk(rest, base_dir, log, cache_dir, progress)
             disks.append(MountedDisk(station, disk))
         except ModelError as exc:
             raise ModelError(f"{label}: {exc}") from None
@@ -531,8 +591,36 @@ def _check_tables_cover(rotor: Rotor, analysis: Analysis) -> None:
                              f"{b.speeds_rad_s[-1]:g} rad/s); extend the table")
 
 
+def _mode_shapes(table, rotor: Rotor, analysis: Analysis) -> ModeShapesSpec:
+    """``[mode_shapes]``: coupled modes at speeds of the Campbell sweep, for ParaView."""
+    speeds = _speeds(table, "mode_shapes")
+    campbell_speeds = analysis.speeds_rad_s
+    tolerance = 1e-9 * max(float(np.max(np.abs(campbell_speeds))), 1.0)
+    picked = []
+    for i, speed in enumerate(speeds):
+        distance = np.abs(campbell_speeds - speed)
+        k = int(np.argmin(distance))
+        if distance[k] > tolerance:
+            near = np.sort(campbell_speeds[np.argsort(distance)[:2]])
+            raise ModelError(f"mode_shapes speed {i + 1} ({speed:g} rad/s) is not a speed of "
+                             "the Campbell sweep (analysis.speeds_*); the nearest are "
+                             f"{', '.join(f'{v:g}' for v in near)} rad/s")
+        picked.append(float(campbell_speeds[k]))
+    n_curves = 2 * rotor.disk.n_modes + (0 if rotor.shaft.is_rigid else 4)
+    if "modes" not in table:
+        raise ModelError(f"mode_shapes.modes is required: a list of tracked-curve numbers "
+                         f"1 ... {n_curves}")
+    modes = _int_list(table["modes"], "mode_shapes.modes", minimum=1, maximum=n_curves)
+    if not modes:
+        raise ModelError("mode_shapes.modes must list at least one mode")
+    frames = as_int(table.get("frames", 24), name="mode_shapes.frames", minimum=0,
+                    maximum=MAX_FRAMES)
+    return ModeShapesSpec(tuple(dict.fromkeys(picked)), tuple(dict.fromkeys(modes)), frames)
+
+
 def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
-               cache_dir: str | Path | None = None) -> ModelFile:
+               cache_dir: str | Path | None = None,
+               progress: Callable[[int, int], None] | None = None) -> ModelFile:
     """Read and validate a TOML model file.
 
     Parameters
@@ -544,6 +632,8 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
     cache_dir : str or Path, optional
         Folder of the FE disk cache (default :func:`bladeshaft.io.cache.default_cache_dir`:
         ``$BLADESHAFT_CACHE_DIR``, else the user cache folder).
+    progress : callable, optional
+        ``progress(done, total)`` through the stages of an FE disk build.
 
     Raises
     ------
@@ -587,7 +677,8 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
                              "to a whole rotor; run the disk alone in a model file of its own")
         shaft = _station_shaft(doc["shaft"], path.parent)
         bearings = _bearings(doc.get("bearing", []), shaft.n_stations)
-        disks = _station_disks(doc.get("disk", []), shaft.n_stations, path.parent, log, cache)
+        disks = _station_disks(doc.get("disk", []), shaft.n_stations, path.parent, log, cache,
+                               progress)
         rotor, fe_params = Rotor(shaft=shaft, bearings=bearings, disks=disks), None
     else:
         if "bearing" in doc:
@@ -599,7 +690,7 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
             raise ModelError(f"{path}: [[disk]] tables (disks at stations) need a shaft of "
                              f"stations (shaft.kind {list(STATION_SHAFT_KINDS)}); the "
                              "single-station kinds carry one [disk] table")
-        disk, fe_params = _disk(doc["disk"], path.parent, log, cache)
+        disk, fe_params = _disk(doc["disk"], path.parent, log, cache, progress)
         rotor = Rotor(disk, _shaft(doc["shaft"]))
     analysis = _analysis(doc["analysis"], rotor)
     if analysis.n_modes is not None and analysis.n_modes > rotor.n_dof:
@@ -615,4 +706,6 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         interference=(_interference(doc["interference"], fe_params)
                       if "interference" in doc else None),
         fe_params=fe_params,
+        mode_shapes=(_mode_shapes(doc["mode_shapes"], rotor, analysis)
+                     if "mode_shapes" in doc else None),
     )
