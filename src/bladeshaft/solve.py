@@ -196,74 +196,166 @@ def _cholesky(a: np.ndarray, what: str) -> np.ndarray:
                           "coordinate without mass or inertia?)") from None
 
 
-def _conservative_gyroscopic(c: np.ndarray, k: np.ndarray) -> np.ndarray:
-    """Per point: ``C`` skew and ``K`` symmetric positive definite (Hermitian solver)."""
+def _batched_cholesky(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Cholesky factors of a stack and the mask of the members that have one.
+
+    One LAPACK call for the whole stack; only if a member is not positive definite are the
+    members factored one by one to find which (the factors of the others are kept).
+    """
+    a = 0.5 * (a + np.swapaxes(a, -1, -2))
+    try:
+        return np.linalg.cholesky(a), np.ones(a.shape[0], dtype=bool)
+    except np.linalg.LinAlgError:
+        pass
+    low = np.zeros_like(a)
+    ok = np.zeros(a.shape[0], dtype=bool)
+    for i in range(a.shape[0]):  # only on a failure: find the indefinite members
+        try:
+            low[i] = np.linalg.cholesky(a[i])
+            ok[i] = True
+        except np.linalg.LinAlgError:
+            pass
+    return low, ok
+
+
+def _conservative_gyroscopic(c: np.ndarray, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per point: ``C`` skew and ``K`` symmetric positive definite (Hermitian solver).
+
+    Returns the mask and the Cholesky factors of ``K`` (valid where the mask is set).
+    """
     def rel_asym(a, sign):
         scale = np.maximum(np.max(np.abs(a), axis=(-2, -1)), 1e-300)
         return np.max(np.abs(a + sign * np.swapaxes(a, -1, -2)), axis=(-2, -1)) / scale
 
     ok = (rel_asym(c, 1.0) <= 1e-12) & (rel_asym(k, -1.0) <= 1e-12)
-    for i in np.flatnonzero(ok):
-        try:
-            np.linalg.cholesky(k[i])
-        except np.linalg.LinAlgError:
-            ok[i] = False
-    return ok
+    low = np.zeros_like(k)
+    if np.any(ok):
+        low_ok, definite = _batched_cholesky(k[ok])
+        low[ok] = low_ok
+        ok[np.flatnonzero(ok)[~definite]] = False
+    return ok, low
 
 
 def _select(eigenvalues: np.ndarray, n: int) -> np.ndarray:
-    """Indexes of the ``n`` modes among one point's ``2n`` roots (module docstring)."""
-    scale = max(float(np.max(np.abs(eigenvalues), initial=0.0)), 1.0)
+    """Indexes of the ``n`` modes among each point's ``2n`` roots (module docstring).
+
+    ``eigenvalues`` is a ``(K, 2n)`` stack; array operations only: the upper member of
+    each conjugate pair (in LAPACK's order), then the real roots from the largest down,
+    the chosen ``n`` sorted by ascending ``Im(lambda)`` (stable).
+    """
+    scale = np.maximum(np.max(np.abs(eigenvalues), axis=-1, initial=0.0), 1.0)[:, None]
     is_real = np.abs(eigenvalues.imag) <= 1e-10 * scale
-    upper = np.flatnonzero(~is_real & (eigenvalues.imag > 0))
-    real = np.flatnonzero(is_real)
-    real = real[np.argsort(-eigenvalues[real].real)]
-    chosen = np.concatenate([upper, real[: n - upper.size]])
-    return chosen[np.argsort(eigenvalues[chosen].imag, kind="stable")]
+    upper = ~is_real & (eigenvalues.imag > 0)
+    index = np.broadcast_to(np.arange(eigenvalues.shape[-1]), eigenvalues.shape)
+    primary = np.where(upper, 0, np.where(is_real, 1, 2))
+    secondary = np.where(is_real, -eigenvalues.real, 0.0)
+    chosen = np.lexsort((index, secondary, primary), axis=-1)[:, :n]
+    order = np.argsort(np.take_along_axis(eigenvalues.imag, chosen, axis=-1), axis=-1,
+                       kind="stable")
+    return np.take_along_axis(chosen, order, axis=-1)
+
+
+def _mass_factor(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Cholesky factor of the (unit-diagonal) mass and its inverse, once if ``m`` is shared.
+
+    A speed sweep broadcasts one mass matrix over the stack (stride 0): it is factored
+    once.
+    """
+    if m.shape[0] > 1 and m.strides[0] == 0:
+        low = _cholesky(m[:1], "mass")
+        low_inv = _inv(low)
+        shape = m.shape
+        return np.broadcast_to(low, shape), np.broadcast_to(low_inv, shape)
+    low = _cholesky(m, "mass")
+    return low, _inv(low)
 
 
 def _general(m, c, k):
     """Companion solve of unit-mass-diagonal stacks; eigenvalues, vectors, error bounds."""
     n = m.shape[-1]
-    low = _cholesky(m, "mass")
-    low_inv = _inv(low)
-    t = lambda a: low_inv @ a @ np.swapaxes(low_inv, -1, -2)  # noqa: E731
-    kt, ct = t(k), t(c)
+    _, low_inv = _mass_factor(m)
+    low_inv_t = np.swapaxes(low_inv, -1, -2)
+    kt, ct = low_inv @ k @ low_inv_t, low_inv @ c @ low_inv_t
     gamma = np.sqrt(np.maximum(np.linalg.norm(kt, axis=(-2, -1)), 1e-300))[:, None, None]
     count = m.shape[0]
     a = np.zeros((count, 2 * n, 2 * n))
     a[:, :n, n:] = np.eye(n)
     a[:, n:, :n] = -kt / gamma**2
     a[:, n:, n:] = -ct / gamma
-    mu, v = np.linalg.eig(a)
-    kappa = np.linalg.norm(v, axis=-2) * np.linalg.norm(_inv(v), axis=-1)
+    mu, v = _parallel(np.linalg.eig, a)
+    kappa = np.linalg.norm(v, axis=-2) * np.linalg.norm(_parallel(_inv, v), axis=-1)
     bound = (STABILITY_SAFETY * 2 * n * _EPS * np.linalg.norm(a, axis=(-2, -1))[:, None]
              * kappa * gamma[:, :, 0])
     lam = mu * gamma[:, :, 0]
-    x = np.swapaxes(low_inv, -1, -2) @ v[:, :n, :]
-    chosen = np.empty((count, n), dtype=np.intp)
-    for i in range(count):
-        chosen[i] = _select(lam[i], n)
-    take = lambda arr: np.take_along_axis(arr, chosen, axis=-1)  # noqa: E731
-    return take(lam), np.take_along_axis(x, chosen[:, None, :], axis=-1), take(bound)
+    chosen = _select(lam, n)
+    x = low_inv_t @ np.take_along_axis(v[:, :n, :], chosen[:, None, :], axis=-1)
+    return np.take_along_axis(lam, chosen, axis=-1), x, np.take_along_axis(bound, chosen,
+                                                                           axis=-1)
 
 
-def _gyroscopic(m, g, k):
-    """Hermitian solve of conservative gyroscopic stacks (growth rates exactly 0)."""
+def _gyroscopic(m, g, k, low_k):
+    """Hermitian solve of conservative gyroscopic stacks (growth rates exactly 0).
+
+    With ``M = L_m L_m^T`` and ``K = L_k L_k^T`` the skew first-order matrix
+    ``L^-1 [[-G, -K], [K, 0]] L^-T`` is ``[[-L_m^-1 G L_m^-T, -L_m^-1 L_k], [L_k^T L_m^-T,
+    0]]``; ``-i`` times it is Hermitian with eigenvalues ``omega`` (``lambda = i omega``).
+    """
     n = m.shape[-1]
     count = m.shape[0]
-    zero = np.zeros((count, n, n))
-    a = np.block([[-g, -k], [k, zero]])
-    low = np.block([[_cholesky(m, "mass"), zero], [zero, _cholesky(k, "stiffness")]])
-    low_inv = _inv(low)
-    # L^-1 A L^-T, skew; -i times it is Hermitian with eigenvalues omega (lambda = i omega)
-    skew = low_inv @ a @ np.swapaxes(low_inv, -1, -2)
-    skew = 0.5 * (skew - np.swapaxes(skew, -1, -2))
-    omega, w = np.linalg.eigh(-1j * skew)
-    upper = np.argsort(omega, axis=-1)[:, n:]  # K > 0: exactly n positive frequencies
-    omega = np.take_along_axis(omega, upper, axis=-1)
-    y = np.swapaxes(low_inv, -1, -2).conj() @ np.take_along_axis(w, upper[:, None, :], axis=-1)
-    return 1j * omega, y[:, n:, :], np.zeros((count, n))
+    _, lm_inv = _mass_factor(m)
+    lm_inv_t = np.swapaxes(lm_inv, -1, -2)
+    b = lm_inv @ low_k
+    skew = np.zeros((count, 2 * n, 2 * n))
+    gt = lm_inv @ g @ lm_inv_t
+    skew[:, :n, :n] = -0.5 * (gt - np.swapaxes(gt, -1, -2))
+    skew[:, :n, n:] = -b
+    skew[:, n:, :n] = np.swapaxes(b, -1, -2)
+    omega, w = _parallel(np.linalg.eigh, -1j * skew)
+    # eigh sorts ascending and K > 0 gives exactly n positive frequencies: the upper half
+    omega, w = omega[:, n:], w[:, :, n:]
+    # y = L^-H w; its displacement part is the lower block: L_k^-T w_lower
+    y = np.swapaxes(_inv(low_k), -1, -2) @ w[:, n:, :]
+    return 1j * omega, y, np.zeros((count, n))
+
+
+PARALLEL_MIN_POINTS = 256
+"""Stacks of at least this many points are split over two threads (LAPACK releases the
+GIL; measured to pay on 2 cores from a few hundred points, ``benchmarks.performance``)."""
+
+_pool = None
+
+
+def _parallel(fn, a: np.ndarray):
+    """``fn(a)`` of a stacked LAPACK gufunc, the stack split in two halves on two threads.
+
+    numpy's linear-algebra gufuncs release the GIL, so the halves run at once on two cores
+    (each thread's BLAS single-threaded). Small stacks, or a machine with one core, run in
+    the calling thread.
+    """
+    global _pool
+    count = a.shape[0]
+    if count < PARALLEL_MIN_POINTS or _cpu_count() < 2:
+        return fn(a)
+    if _pool is None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _pool = ThreadPoolExecutor(2, thread_name_prefix="bladeshaft-lapack")
+    half = count // 2
+    first = _pool.submit(fn, a[:half])
+    second = fn(a[half:])
+    first = first.result()
+    if isinstance(second, tuple):
+        return tuple(np.concatenate([p, q]) for p, q in zip(first, second, strict=True))
+    return np.concatenate([first, second])
+
+
+def _cpu_count() -> int:
+    import os
+
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
@@ -287,19 +379,33 @@ def solve_batch(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, *,
                           "mass diagonal)")
     d = 1.0 / np.sqrt(diag)
     scale = lambda a: d[:, :, None] * a * d[:, None, :]  # noqa: E731
-    m, c, k = scale(mass), scale(damping), scale(stiffness)
+    c, k = scale(damping), scale(stiffness)
+    if count > 1 and mass.strides[0] == 0:  # one mass matrix broadcast over a speed sweep
+        m = np.broadcast_to(d[0, :, None] * mass[0] * d[0, None, :], mass.shape)
+    else:
+        m = scale(mass)
     lam = np.empty((count, n), dtype=complex)
     x = np.empty((count, n, n), dtype=complex)
     tol = np.empty((count, n))
     with single_threaded_blas():
-        hermitian = (_conservative_gyroscopic(c, k) if method != "general"
-                     else np.zeros(count, dtype=bool))
+        if method != "general":
+            hermitian, low_k = _conservative_gyroscopic(c, k)
+        else:
+            hermitian, low_k = np.zeros(count, dtype=bool), None
         if method == "gyroscopic" and not np.all(hermitian):
             raise SolverError("method 'gyroscopic' needs a skew damping matrix and a "
                               "symmetric positive definite stiffness")
-        for mask, solver in ((hermitian, _gyroscopic), (~hermitian, _general)):
-            if np.any(mask):
-                lam[mask], x[mask], tol[mask] = solver(m[mask], c[mask], k[mask])
+        if np.all(hermitian):  # a whole conservative sweep: no copies of the stack
+            lam[:], x[:], tol[:] = _gyroscopic(m, c, k, low_k)
+        elif np.any(hermitian):
+            lam[hermitian], x[hermitian], tol[hermitian] = _gyroscopic(
+                m[hermitian], c[hermitian], k[hermitian], low_k[hermitian])
+        if not np.all(hermitian):
+            rest = ~hermitian
+            if np.all(rest):
+                lam[:], x[:], tol[:] = _general(m, c, k)
+            else:
+                lam[rest], x[rest], tol[rest] = _general(m[rest], c[rest], k[rest])
     x = d[:, :, None] * x  # back to physical coordinates
     norm = np.sqrt(mass_norms2(x, mass))
     x = x / np.where(norm > 0, norm, 1.0)[:, None, :]

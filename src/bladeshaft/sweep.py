@@ -172,8 +172,35 @@ def _resolve_repeated(sol_vectors, eigenvalues, guide, mass):
     return vectors
 
 
+def _repeated_points(eigenvalues: np.ndarray) -> np.ndarray:
+    """Mask of the sweep points that have a repeated eigenvalue (:data:`REPEATED_TOLERANCE`)."""
+    scale = np.maximum(np.max(np.abs(eigenvalues), axis=1), 1.0)[:, None, None]
+    close = np.abs(eigenvalues[:, :, None] - eigenvalues[:, None, :]) <= REPEATED_TOLERANCE * scale
+    return np.any(np.sum(close, axis=2) > 1, axis=1)
+
+
+def _compose(local: np.ndarray) -> np.ndarray:
+    """Prefix compositions ``P[k] = local[k][P[k - 1]]`` with ``P[0] = local[0]``.
+
+    A parallel prefix scan (``log2 K`` array steps, no loop per point).
+    """
+    perms = local.copy()
+    shift = 1
+    while shift < perms.shape[0]:
+        perms[shift:] = np.take_along_axis(perms[shift:], perms[:-shift], axis=1)
+        shift *= 2
+    return perms
+
+
 def track(eigenvalues: np.ndarray, vectors: np.ndarray, mass: np.ndarray):
     """Permutations that order each point's modes along continuous curves.
+
+    Array operations over the whole sweep: the mass-weighted MAC between every pair of
+    neighbouring points in one batched product, the optimal one-to-one assignment
+    (``linear_sum_assignment``) only at the points where the row-wise best match is not
+    already a permutation (where it is, it is the optimum), the permutations composed by
+    a prefix scan. Repeated-eigenvalue blocks (module docstring) are resolved point by
+    point, only at the points that have one.
 
     Parameters
     ----------
@@ -191,20 +218,29 @@ def track(eigenvalues: np.ndarray, vectors: np.ndarray, mass: np.ndarray):
     tracked : (K, n_dof, n) complex array
         The vectors in curve order, repeated blocks resolved.
     """
-    count = eigenvalues.shape[0]
-    perms = np.empty(eigenvalues.shape, dtype=np.intp)
-    tracked = np.empty_like(vectors)
-    first = vectors[0]
+    count, n = eigenvalues.shape
+    resolved = vectors
+    repeated = _repeated_points(eigenvalues) if count >= 2 else np.zeros(count, dtype=bool)
+    if np.any(repeated):
+        resolved = vectors.copy()
+        for k in np.flatnonzero(repeated):
+            # the projection depends on the guide's vectors as a set, not on their order
+            guide = resolved[k - 1] if k > 0 else vectors[1]
+            resolved[k] = _resolve_repeated(vectors[k], eigenvalues[k], guide, mass)
+    local = np.broadcast_to(np.arange(n), (count, n)).copy()
     if count >= 2:
-        first = _resolve_repeated(first, eigenvalues[0], vectors[1], mass)
-    perms[0] = np.arange(eigenvalues.shape[1])
-    tracked[0] = first
-    for k in range(1, count):
-        guide = tracked[k - 1]
-        current = _resolve_repeated(vectors[k], eigenvalues[k], guide, mass)
-        rows, cols = linear_sum_assignment(-_mac(guide, current, mass))
-        perms[k] = cols[np.argsort(rows)]
-        tracked[k] = current[:, perms[k]]
+        mv = mass @ resolved  # (K, n_dof, n)
+        norms = np.sum(resolved.conj() * mv, axis=-2).real  # (K, n)
+        inner = np.swapaxes(resolved[:-1].conj(), -1, -2) @ mv[1:]  # (K-1, n, n)
+        mac = np.abs(inner) ** 2 / (norms[:-1, :, None] * norms[1:, None, :])
+        best = np.argmax(mac, axis=2)
+        local[1:] = best
+        unclear = np.flatnonzero(np.any(np.sort(best, axis=1) != np.arange(n), axis=1))
+        for i in unclear:  # the row-wise best is no permutation: the optimal assignment
+            rows, cols = linear_sum_assignment(-mac[i])
+            local[i + 1] = cols[np.argsort(rows)]
+    perms = _compose(local)
+    tracked = np.take_along_axis(resolved, perms[:, None, :], axis=2)
     return perms, tracked
 
 
