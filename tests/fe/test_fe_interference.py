@@ -90,3 +90,36 @@ def test_invalid_arguments_are_refused():
         nodal_diameter_campbell(_params(), [0.0], 2, nodal_diameters=[3])
     with pytest.raises(ModelError, match="n_modes"):
         nodal_diameter_campbell(_params(), [0.0], 0)
+
+
+def test_one_factorization_per_nodal_diameter_equals_direct_solves(campbell):
+    """The Ritz refinement on one factor per ND against a fresh shift-invert solve per
+    (speed, ND), assembled independently here from the same sector matrices."""
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import eigsh
+
+    from bladeshaft.fe.cyclic import cyclic_transform, parametric_sector
+    from bladeshaft.fe.prestress import sector_prestress, spin_softening_matrix
+
+    sector = parametric_sector(_params())
+    _, _, k_sigma = sector_prestress(sector)
+    g = sp.kron(k_sigma, sp.eye(3)) - spin_softening_matrix(sector.basis,
+                                                            sector.material.density_kg_m3)
+    for j, k in enumerate(campbell.nodal_diameters):
+        t, _ = cyclic_transform(sector, int(k))
+        th = t.conj().T
+        kk, mk, gk = (th @ a @ t for a in (sector.stiffness, sector.mass, g))
+        for i, speed in enumerate(SPEEDS):
+            a = kk + speed**2 * gk
+            # a real symmetric 2n form of the Hermitian pencil (no complex ARPACK path)
+            lam = np.sort(eigsh(sp.bmat([[a.real, -a.imag], [a.imag, a.real]]).tocsc(),
+                                k=2 * N_MODES, M=sp.bmat([[mk.real, -mk.imag],
+                                                          [mk.imag, mk.real]]).tocsc(),
+                                sigma=0.0, which="LM", return_eigenvectors=False))
+            if np.iscomplexobj(a.data) and np.abs(a.imag).max() > 0:
+                lam = lam[::2]  # every eigenvalue twice in the real form
+            else:
+                lam = np.sort(eigsh(a.real.tocsc(), k=N_MODES, M=mk.real.tocsc(), sigma=0.0,
+                                    which="LM", return_eigenvectors=False))
+            expected = np.sqrt(lam[:N_MODES]) / (2 * np.pi)
+            np.testing.assert_allclose(campbell.frequency_hz[i, j], expected, rtol=1e-9)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import scipy.sparse as sp
@@ -42,11 +43,12 @@ from .elasticity import (
     stiffness_matrix,
     vector_basis,
 )
-from .geometry import Material, SectorMesh
+from .geometry import BladedDiskParams, Material, SectorMesh, sector_mesh
 
 __all__ = [
     "CyclicSector",
     "cyclic_sector",
+    "parametric_sector",
     "cyclic_transform",
     "HarmonicModes",
     "solve_harmonic",
@@ -207,6 +209,18 @@ def cyclic_sector(
         left_points=left,
         right_points=right,
     )
+
+
+@lru_cache(maxsize=1)
+def parametric_sector(params: BladedDiskParams) -> CyclicSector:
+    """The assembled sector of ``params``, assembled once per process for the same parameters.
+
+    Every FE product of one job (the ND = 1 modes, the prestress, the interference solves,
+    the strip breakdowns) starts from the same sector; this keeps the last one assembled
+    (:func:`cyclic_sector` of :func:`~bladeshaft.fe.geometry.sector_mesh`), keyed by the
+    frozen, hashable parameters. The sector's arrays are read-only and shared.
+    """
+    return cyclic_sector(sector_mesh(params))
 
 
 def _check_harmonic(sector: CyclicSector, k: int) -> int:

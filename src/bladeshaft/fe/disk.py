@@ -43,9 +43,9 @@ from bladeshaft.errors import ModelError, SolverError
 from .cyclic import (
     CyclicSector,
     FullAnnulus,
-    cyclic_sector,
     expand_nd1_pairs,
     full_annulus,
+    parametric_sector,
     solve_harmonic,
 )
 from .geometry import BladedDiskParams, SectorMesh, _blade_map, refine_grid, sector_mesh
@@ -178,7 +178,7 @@ def strip_breakdowns(params: BladedDiskParams, counts) -> list[dict]:
     if params.blade is None:
         raise ModelError("a strip breakdown needs blades")
     smesh = sector_mesh(params)
-    sector = cyclic_sector(smesh)
+    sector = parametric_sector(params)
     annulus = full_annulus(sector)
     return [coarse_blade_strips(smesh, sector, annulus, r, t) for r, t in counts]
 
@@ -215,7 +215,7 @@ def build_disk(
     if not isinstance(params, BladedDiskParams):
         raise ModelError(f"params must be a BladedDiskParams; got {type(params).__name__}")
     smesh = sector_mesh(params)
-    sector = cyclic_sector(smesh)
+    sector = parametric_sector(params)
     annulus = full_annulus(sector, lumping=lumping)
     modes = solve_harmonic(sector, 1, n_modes)
     pairs = expand_nd1_pairs(sector, annulus, modes)
@@ -260,7 +260,7 @@ def nodal_diameter_frequencies(
     dict
         ``{k: (n_modes,) frequencies in Hz}``, in the order given.
     """
-    sector = cyclic_sector(sector_mesh(params))
+    sector = parametric_sector(params)
     if nodal_diameters is None:
         nodal_diameters = range(params.n_blades // 2 + 1)
     return {
