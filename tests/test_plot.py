@@ -38,8 +38,8 @@ def test_sweeps_plot_by_delegation():
     disk = load_disk_npz(Path(__file__).parents[1] / "examples" / "lumped_fan" / "disk.npz")
     rotor = Rotor(disk.truncated(1), Shaft.cantilever(5.6e6, 0.889))
     ax = campbell(rotor, [0.0, 200.0, 400.0]).plot(engine_orders=[1, 2])
-    assert ax.get_xlabel() == "spin speed $\\Omega$ [rad/s]"
+    assert ax.get_xlabel() == "spin speed Ω [rad/s]"
     ax = stiffness_sweep(rotor, [0.1, 1.0, 10.0], 400.0).plot(ei_n_m2=5.6e6)
-    assert "EI [N m$^2$]" in ax.get_xlabel()
+    assert "EI [N m²]" in ax.get_xlabel()
     with pytest.raises(TypeError):
         campbell(rotor, [0.0, 1.0]).plot(colour="red")

@@ -18,7 +18,6 @@ application layer; the physics core knows nothing of it.
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -201,12 +200,13 @@ def strip_step(spec) -> StripConvergence | None:
     """Rotating frequencies against coarse strip breakdowns of the FE blades."""
     if spec.convergence is None or not spec.convergence.strips:
         return None
-    from . import fe
+    from .io.fe_products import strip_breakdowns
 
     conv = spec.convergence
     rows = []
-    for breakdown in fe.strip_breakdowns(spec.fe_params, conv.strips):
-        coarse = dataclasses.replace(spec.rotor.disk, **breakdown)
+    for breakdown in strip_breakdowns(spec.fe_params, conv.strips,
+                                      cache=getattr(spec, "fe_cache", None)):
+        coarse = spec.rotor.disk.with_strips(**breakdown)
         rows.append(modal_convergence(coarse, conv.speed_rad_s, coriolis=spec.analysis.coriolis,
                                       stiffening_source="strips").frequency_hz[-1])
     return StripConvergence(speed_rad_s=conv.speed_rad_s, counts=conv.strips,
@@ -217,13 +217,14 @@ def interference_step(spec, log: Log | None = None):
     """The ZZENF data of every nodal diameter and the engine-order margins."""
     if spec.interference is None:
         return None, ()
-    from . import fe
+    from .io.fe_products import interference_diagram
 
     it = spec.interference
     if log is not None:
         log(f"interference: every nodal diameter at {len(it.speeds_rad_s)} speed(s) "
             "(FE sector solves) ...")
-    diagram = fe.nodal_diameter_campbell(spec.fe_params, it.speeds_rad_s, it.n_modes)
+    diagram = interference_diagram(spec.fe_params, it.speeds_rad_s, it.n_modes,
+                                   cache=getattr(spec, "fe_cache", None))
     margins = tuple(
         m for i, speed in enumerate(diagram.speeds_rad_s) if speed > 0
         for m in interference_margins(diagram.frequency_hz[i], diagram.nodal_diameters,

@@ -1,4 +1,5 @@
-"""Command line: ``bladeshaft analyze MODEL.toml --out DIR``.
+"""Command line: ``bladeshaft analyze MODEL.toml --out DIR``, ``bladeshaft study STUDY.toml
+--out DIR``.
 
 One error boundary: every failure bladeshaft expects ends in a one-line message naming the
 input and a non-zero exit status, never a traceback: bad input and numerical failures
@@ -54,6 +55,39 @@ def analyze(model: str, out_dir: str, overwrite: bool, no_plots: bool, quiet: bo
                    f"{', UNSTABLE modes found' if unstable else ''}; wrote {out_dir}/results.json")
 
 
+@cli.command()
+@click.argument("study_file", metavar="STUDY", type=click.Path(dir_okay=False, path_type=str))
+@click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False),
+              help="Output folder for study.nc, cases.csv and the per-case results (a "
+                   "rerun into it skips the finished cases).")
+@click.option("--scheduler", default=None, metavar="ADDRESS",
+              help="Address of a running Dask scheduler (default: a LocalCluster here).")
+@click.option("--workers", "n_workers", type=click.IntRange(min=1), default=None,
+              help="Workers of the LocalCluster (default: one per core).")
+@click.option("--quiet", is_flag=True, help="No progress messages.")
+@click.option("--cache-dir", type=click.Path(file_okay=False), default=None,
+              help="Folder of the FE disk cache (as for analyze).")
+def study(study_file: str, out_dir: str, scheduler: str | None, n_workers: int | None,
+          quiet: bool, cache_dir: str | None) -> None:
+    """Run every case of the STUDY file (TOML) on Dask; gather them into study.nc."""
+    from .study import run_study
+
+    rows = run_study(study_file, out_dir, scheduler=scheduler, n_workers=n_workers,
+                     cache_dir=cache_dir, log=None if quiet else _stderr)
+    failed = [r for r in rows if r["status"] != "ok"]
+    if not quiet:
+        click.echo("case  status  nearest margin [%]  mode  order  speed [rad/s]  keys")
+        for r in rows:
+            keys = " ".join(f"{k}={r[k]}" for k in r if "." in k)
+            click.echo(f"{r['case']:4d}  {r['status']:6s}  {r['nearest_margin_percent']:>18s}"
+                       f"  {r['nearest_margin_mode']:4d}  {r['nearest_margin_order']:5d}"
+                       f"  {r['nearest_margin_speed_rad_s']:>13s}  {keys}")
+        click.echo(f"{len(rows) - len(failed)} of {len(rows)} cases ok; wrote "
+                   f"{out_dir}/study.nc and {out_dir}/cases.csv")
+    if failed:
+        raise click.exceptions.Exit(1)
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     _stderr(f"warning: {message}")
 
@@ -75,6 +109,8 @@ def main(argv: list[str] | None = None) -> int:
         cli.main(args=argv, prog_name="bladeshaft", standalone_mode=False)
     except click.exceptions.ClickException as exc:
         exc.show()
+        return exc.exit_code
+    except click.exceptions.Exit as exc:
         return exc.exit_code
     except (KeyboardInterrupt, click.exceptions.Abort):
         _stderr("interrupted: nothing was written (previous results are unchanged)")

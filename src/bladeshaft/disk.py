@@ -17,6 +17,7 @@ Coordinates and units (SI throughout)
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -77,6 +78,27 @@ def _shift_residual(phic, phis, shift_c, shift_s, beta: float, sign: float) -> f
     rc = np.linalg.norm(shift_c - (c * phic + sign * s * phis))
     rs = np.linalg.norm(sign * shift_s - (-s * phic + sign * c * phis))
     return float((rc + rs) / (np.linalg.norm(phic) + np.linalg.norm(phis)))
+
+
+_STRIP_FIELDS = ("radial_strips", "radial_strip_mass", "tangential_strips",
+                 "tangential_strip_mass")
+
+
+def _checked_strips(values: dict, n_points: int) -> dict:
+    """The strip fields validated (point indexes in range, masses of the same shape)."""
+    out = {}
+    for key in ("radial_strips", "tangential_strips"):
+        strips = as_strips(values[key], n_points=n_points, name=f"disk.{key}")
+        out[key] = strips
+        mass_key = key.replace("strips", "strip_mass")
+        mass = values[mass_key]
+        if mass is not None:
+            if strips is None:
+                raise ModelError(f"disk.{mass_key} needs disk.{key}")
+            mass = as_array(mass, name=f"disk.{mass_key}", shape=strips.shape,
+                            nonnegative=True)
+        out[mass_key] = mass
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -182,16 +204,9 @@ class BladedDisk:
             zeta = np.full(b, float(zeta))
         set_(self, "damping_ratio", as_array(zeta, name="disk.damping_ratio", shape=(b,),
                                              nonnegative=True))
-        for key in ("radial_strips", "tangential_strips"):
-            set_(self, key, as_strips(getattr(self, key), n_points=n_points,
-                                      name=f"disk.{key}"))
-            mass_key = key.replace("strips", "strip_mass")
-            if getattr(self, mass_key) is not None:
-                strips = getattr(self, key)
-                if strips is None:
-                    raise ModelError(f"disk.{mass_key} needs disk.{key}")
-                set_(self, mass_key, as_array(getattr(self, mass_key), name=f"disk.{mass_key}",
-                                              shape=strips.shape, nonnegative=True))
+        for key, value in _checked_strips(
+                {key: getattr(self, key) for key in _STRIP_FIELDS}, n_points).items():
+            set_(self, key, value)
 
         perm = sector_permutation(nodes, self.n_blades, self.cyclic_tolerance)
         if self.mass_matrix is None and np.max(np.abs(mass[perm] - mass)) > (
@@ -399,6 +414,34 @@ class BladedDisk:
                             (self.tangential_strips, self.tangential_strip_mass)),
             geometric_stiffness=self.geometric_stiffness,
             pair_rotation=pair_rotation(2 + self.n_modes), tolerance=self.cyclic_tolerance)
+
+    def with_strips(self, *, radial_strips=None, tangential_strips=None,
+                    radial_strip_mass=None, tangential_strip_mass=None) -> BladedDisk:
+        """The same disk with another strip breakdown; only the strips are validated.
+
+        The result shares this disk's validated nodes, masses, modes and mass matrix and
+        what depends on them alone (mass operator, fields, inertia); its integrals are
+        computed for the new strips on first use. Omitted strips are absent.
+
+        Parameters
+        ----------
+        radial_strips, tangential_strips : (S, L) int arrays, optional
+            Point indexes of each strip, padded with -1.
+        radial_strip_mass, tangential_strip_mass : (S, L) arrays, optional
+            The mass each strip point carries [kg] (default: the point masses).
+        """
+        if self.truncated_from is not None:
+            raise ModelError("with_strips() applies to a full disk, not a truncated one")
+        checked = _checked_strips({"radial_strips": radial_strips,
+                                   "tangential_strips": tangential_strips,
+                                   "radial_strip_mass": radial_strip_mass,
+                                   "tangential_strip_mass": tangential_strip_mass},
+                                  self.n_points)
+        new = copy.copy(self)  # no __post_init__: everything but the strips is unchanged
+        for key, value in checked.items():
+            object.__setattr__(new, key, value)
+        new.__dict__.pop("integrals", None)
+        return new
 
     def truncated(self, n_modes: int) -> BladedDisk:
         """The same disk with only its first ``n_modes`` pairs (0 gives the rigid disk).

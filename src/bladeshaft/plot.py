@@ -60,13 +60,29 @@ def _whirl_segments(x, y, forward):
     return runs
 
 
+def _whirl_lines(x, y, forward) -> dict:
+    """``{is_forward: (x, y)}``: the runs of each whirl as one NaN-separated polyline."""
+    parts: dict = {}
+    for xs, ys, is_fw in _whirl_segments(x, y, forward):
+        xl, yl = parts.setdefault(is_fw, ([], []))
+        if xl:
+            xl.append([np.nan])
+            yl.append([np.nan])
+        xl.append(xs)
+        yl.append(ys)
+    return {k: (np.concatenate(xl), np.concatenate(yl)) for k, (xl, yl) in parts.items()}
+
+
 def _curves(ax, x, sweep: Sweep, *, color=None, lw=1.6, labels=True):
     unstable = sweep.unstable
     for j in range(sweep.n_modes):
         c = color or f"C{j % 10}"
         fw = sweep.forward_fraction[:, j] >= 0.5
-        for k, (xs, ys, is_fw) in enumerate(_whirl_segments(x, sweep.frequency_hz[:, j], fw)):
-            ax.plot(xs, ys, color=c, lw=lw, ls="-" if is_fw else "--",
+        # one artist per whirl direction, its runs separated by NaN: the same picture as
+        # one line per run with far fewer artists to draw
+        lines = _whirl_lines(x, sweep.frequency_hz[:, j], fw)
+        for k, is_fw in enumerate(sorted(lines, key=lambda f: f != bool(fw[0]))):
+            ax.plot(*lines[is_fw], color=c, lw=lw, ls="-" if is_fw else "--",
                     label=f"mode {j + 1}" if labels and k == 0 else None)
         if np.any(unstable[:, j]):
             ys = np.where(unstable[:, j], sweep.frequency_hz[:, j], np.nan)
@@ -123,7 +139,7 @@ def campbell_diagram(
     ax.plot([], [], "k--", lw=1.2, label="backward whirl")
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(0, top)
-    return _finish(ax, xlabel="spin speed $\\Omega$ [rad/s]",
+    return _finish(ax, xlabel="spin speed Ω [rad/s]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
                    title=title or "Campbell diagram", ncol=2)
 
@@ -156,10 +172,10 @@ def stiffness_diagram(
         ax.set_ylim(bottom=0)
     ax.plot([], [], "k-", lw=1.2, label="forward whirl")
     ax.plot([], [], "k--", lw=1.2, label="backward whirl")
-    return _finish(ax, xlabel="shaft bending stiffness EI [N m$^2$]" if ei_n_m2 is not None
+    return _finish(ax, xlabel="shaft bending stiffness EI [N m²]" if ei_n_m2 is not None
                    else "shaft stiffness scale [-]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
-                   title=title or f"frequency vs shaft stiffness, $\\Omega$ = "
+                   title=title or f"frequency vs shaft stiffness, Ω = "
                    f"{sweep.speed_rad_s[0]:g} rad/s", ncol=2, which="both")
 
 
@@ -186,7 +202,7 @@ def convergence_diagram(convergence: Sequence[ModalConvergence], *, ax=None,
     speed = convergence[0].speed_rad_s
     return _finish(ax, xlabel="number of nonrotating ND = 1 mode pairs b [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
-                   title=title or f"convergence in disk modes, $\\Omega$ = {speed:g} rad/s")
+                   title=title or f"convergence in disk modes, Ω = {speed:g} rad/s")
 
 
 def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
@@ -221,7 +237,7 @@ def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
     ax.set_ylim(0, 1.1 * max(float(np.nanmax(frequency_hz)), float(zig_y.max())))
     return _finish(ax, xlabel="nodal diameter [-]",
                    ylabel="natural frequency [Hz] (rotating frame, hub clamped)",
-                   title=title or f"interference (ZZENF) diagram, $\\Omega$ = "
+                   title=title or f"interference (ZZENF) diagram, Ω = "
                    f"{speed_rad_s:g} rad/s")
 
 
@@ -251,7 +267,7 @@ def strip_convergence_diagram(strips: StripConvergence, *,
     ax.set_xticks(x, [f"{r} x {t}" for r, t in strips.counts])
     return _finish(ax, xlabel="strips per blade: radial x tangential [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
-                   title=title or f"convergence in strips, $\\Omega$ = "
+                   title=title or f"convergence in strips, Ω = "
                    f"{strips.speed_rad_s:g} rad/s")
 
 
@@ -265,7 +281,7 @@ def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None,
         unc["rigid disk, flexible shaft"] = case.uncoupled.rigid_disk
     top = 1.3 * float(np.max((flexible or case.coupled).frequency_hz[0]))
     pairs = f"{case.n_modes} disk mode pair{'s' if case.n_modes != 1 else ''}"
-    title = (f"frequency vs shaft stiffness, $\\Omega$ = {case.speed_rad_s:g} rad/s, {pairs}"
+    title = (f"frequency vs shaft stiffness, Ω = {case.speed_rad_s:g} rad/s, {pairs}"
              f"{'' if case.coriolis else ', Coriolis neglected'}")
     return stiffness_diagram(case.coupled, uncoupled=unc, ei_n_m2=ei_n_m2,
                              max_frequency_hz=top, title=title, ax=ax)
@@ -303,7 +319,9 @@ def save_main_job_figures(result: AnalysisResult, out_dir) -> list[Path]:
     written = []
     for name, ax in main_job_figures(result):
         path = Path(out_dir) / name
-        ax.figure.savefig(path, dpi=130)
+        # zlib level 1: a third of the encoding time of the default level 6 for files
+        # about 15 % larger; the pixels are the same
+        ax.figure.savefig(path, dpi=130, pil_kwargs={"compress_level": 1})
         plt.close(ax.figure)
         written.append(path)
     return written

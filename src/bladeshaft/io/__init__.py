@@ -8,6 +8,7 @@ from .model_file import (
     ModelFile,
     StiffnessSweepSpec,
     load_model,
+    model_from_mapping,
 )
 from .results import results_document, sweep_dict, write_analysis, write_results
 
@@ -19,6 +20,7 @@ __all__ = [
     "StiffnessSweepSpec",
     "load_disk_npz",
     "load_model",
+    "model_from_mapping",
     "results_document",
     "save_disk_npz",
     "sweep_dict",

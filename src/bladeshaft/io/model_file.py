@@ -60,6 +60,7 @@ from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..errors import ModelError
 from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
 from ..model import SHAFT_KINDS, BladedDisk, Rotor, Shaft
+from .cache import ArrayCache
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
@@ -140,6 +141,7 @@ class ModelFile:
     convergence: ConvergenceSpec | None = None
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
+    fe_cache: object | None = None  # bladeshaft.io.cache.ArrayCache of its FE products
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -201,7 +203,8 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
             raise ModelError(f"disk.generator must be 'fe'; got {table['generator']!r}")
         if "modes" in table:
             raise ModelError("give either disk.modes (a file) or disk.generator, not both")
-        return generated_disk(table, log=log, cache_dir=cache_dir, **options)
+        disk, params = generated_disk(table, log=log, cache_dir=cache_dir, **options)
+        return disk, params
     _check_keys(table, "disk")
     if not isinstance(table.get("modes"), str):
         raise ModelError("disk.modes must name the disk modes file (.npz, or an ANSYS cyclic "
@@ -387,6 +390,35 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         raise ModelError(f"{path}: invalid TOML ({exc})") from None
     except RecursionError:
         raise ModelError(f"{path}: nested too deeply to be a model file") from None
+    return model_from_mapping(doc, path=path, log=log, cache_dir=cache_dir)
+
+
+def model_from_mapping(doc: dict, *, path: str | Path,
+                       log: Callable[[str], None] | None = None,
+                       cache_dir: str | Path | None = None) -> ModelFile:
+    """Validate an already parsed model file (the dict ``tomllib`` gives).
+
+    The entry point for a model changed in memory (a study case): the same parsers and
+    checks as :func:`load_model`, file names inside resolved against ``path``'s folder.
+
+    Parameters
+    ----------
+    doc : dict
+        The TOML document.
+    path : str or Path
+        The model file it stands for (named in messages, and the base of relative file
+        names; it need not exist).
+    log, cache_dir
+        As in :func:`load_model`.
+
+    Raises
+    ------
+    ModelError
+        With the offending key named, for any missing, unknown or invalid entry.
+    """
+    path = Path(path)
+    if not isinstance(doc, dict):
+        raise ModelError(f"{path}: a model must be a table of sections")
     unknown = sorted(set(doc) - set(_SECTIONS))
     if unknown:
         raise ModelError(f"{path}: unknown section(s) {unknown}; allowed: {sorted(_SECTIONS)}")
@@ -410,4 +442,6 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         interference=(_interference(doc["interference"], fe_params)
                       if "interference" in doc else None),
         fe_params=fe_params,
+        fe_cache=(ArrayCache(cache_dir) if fe_params is not None
+                  and as_bool(doc["disk"].get("cache", True), name="disk.cache") else None),
     )

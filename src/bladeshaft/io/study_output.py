@@ -1,0 +1,260 @@
+"""A study's output folder: per-case results as they finish, then one dataset and one table.
+
+Layout of ``DIR``::
+
+    cases/case-<hash>.npz   one verified file per finished case (io.cache.ArrayCache)
+    study.nc                every case gathered (netCDF 4, written last)
+    cases.csv               one row per case: its keys, status, error, wall time, margin
+
+The rules of :mod:`bladeshaft.io.output` in the form a resumable study needs: the folder
+is locked against a concurrent study (a POSIX lock beside it, released even when the
+process is killed); it may be reused only if it holds nothing but a study's outputs; each
+case file and the two final files are written to a temporary name and renamed into
+place, so ``study.nc`` is whole or absent, never half written; a case file is read only
+if its record matches the case (its keys, the base file's contents, the package version)
+and its checksum.
+
+``study.nc`` (:func:`study_dataset`) has the variables ``frequency_hz``,
+``growth_rate_1_s``, ``whirl``, ``forward_fraction``, ``growth_rate_tolerance_1_s`` and
+``unstable`` over the dimensions ``case, speed, mode``, each varied key as a coordinate
+along ``case`` (named by its dotted key), ``status``, ``error``, ``wall_time_s`` and the
+nearest margin along ``case``, units in each variable's ``attrs["units"]``. Cases with
+fewer modes or speeds than others are padded with NaN (``whirl`` with ``""``).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .cache import ArrayCache
+from .output import OutputError
+
+__all__ = ["StudyFolder", "study_dataset", "write_study"]
+
+try:  # POSIX advisory locks vanish with the process that holds them, even on SIGKILL
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX
+    fcntl = None
+
+_OWN = {"study.nc", "cases.csv", "cases"}
+
+
+class StudyFolder:
+    """The output folder of one study run (see the module docstring).
+
+    Parameters
+    ----------
+    target : str or Path
+        The folder; created if absent, reused (resumed) if it holds a study's outputs.
+    """
+
+    def __init__(self, target: str | Path) -> None:
+        if str(target) == "":
+            raise OutputError("the output folder must be named (got an empty path)")
+        self.path = Path(target)
+        self._lock = None
+        self.check()
+
+    def check(self) -> None:
+        """Refuse a target that is a file or holds anything but a study's outputs."""
+        target = self.path
+        if target.exists() and not target.is_dir():
+            raise OutputError(f"{target} exists and is not a folder")
+        if target.is_dir():
+            foreign = [p.name for p in sorted(target.iterdir())
+                       if p.name not in _OWN and not p.name.startswith(".")]
+            if foreign:
+                raise OutputError(f"{target} holds files a study did not write "
+                                  f"({', '.join(foreign[:3])}); choose another --out")
+
+    def __enter__(self) -> StudyFolder:
+        try:
+            self.path.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise OutputError(f"cannot create the folder {self.path} "
+                              f"({exc.strerror or exc})") from None
+        lock_path = self.path.absolute().parent / f".{self.path.name}.lock"
+        try:
+            self._lock = open(lock_path, "a")  # noqa: SIM115 (held until __exit__)
+            if fcntl is not None:
+                fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            self._lock.close()
+            self._lock = None
+            raise OutputError(f"another study is writing {self.path} (lock {lock_path}); "
+                              "wait for it or choose another --out") from None
+        except OSError as exc:
+            raise OutputError(f"cannot write beside {self.path} ({exc.strerror or exc})"
+                              ) from None
+        self.check()  # again, under the lock
+        self._cache = ArrayCache(self.path / "cases")
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._lock is not None:
+            self._lock.close()
+            self._lock = None
+
+    @staticmethod
+    def _definition(case) -> dict:
+        return {"case": case.key, "overrides": [[k, v] for k, v in case.overrides]}
+
+    def load(self, case):
+        """The stored result of ``case`` (a :class:`~bladeshaft.study.CaseResult`), or None."""
+        from ..study import CaseResult
+
+        arrays = self._cache.load("case", self._definition(case))
+        if arrays is None:
+            return None
+        wall = float(arrays.pop("wall_time_s"))
+        return CaseResult("ok", "", wall, arrays)
+
+    def store(self, case, result) -> None:
+        """Keep a finished case (atomically; a failure to write only warns)."""
+        self._cache.store("case", self._definition(case),
+                          {**result.arrays, "wall_time_s": np.array(result.wall_time_s)})
+
+
+def _coordinate(values: list):
+    """The values of one varied key over the cases, as one typed array."""
+    if all(isinstance(v, bool) for v in values):
+        return np.array(values, dtype=bool)
+    if all(isinstance(v, int | float) and not isinstance(v, bool) for v in values):
+        kind = int if all(isinstance(v, int) for v in values) else float
+        return np.array(values, dtype=np.int64 if kind is int else float)
+    if all(isinstance(v, str) for v in values):
+        return np.array(values, dtype=object)
+    return np.array([json.dumps(v, sort_keys=True) for v in values], dtype=object)
+
+
+def _effective(study, case, dotted: str):
+    """The value of ``dotted`` in the case's model (its own, else the base's, else None)."""
+    own = dict(case.overrides)
+    if dotted in own:
+        return own[dotted]
+    table = study.base
+    for part in dotted.split("."):
+        if not isinstance(table, dict) or part not in table:
+            return None
+        table = table[part]
+    return table
+
+
+def study_dataset(study, results):
+    """The gathered results as one labelled :class:`xarray.Dataset` (module docstring)."""
+    import xarray as xr
+
+    n_case = len(results)
+    ok = [r for r in results if r.status == "ok"]
+    n_speed = max((r.arrays["speed_rad_s"].size for r in ok), default=0)
+    n_mode = max((r.arrays["frequency_hz"].shape[1] for r in ok), default=0)
+    shape = (n_case, n_speed, n_mode)
+    fields = {name: np.full(shape, np.nan) for name in
+              ("frequency_hz", "growth_rate_1_s", "forward_fraction",
+               "growth_rate_tolerance_1_s")}
+    speeds = np.full((n_case, n_speed), np.nan)
+    margin = {k: np.full(n_case, np.nan) for k in ("margin_percent", "speed_rad_s")}
+    margin_int = {k: np.zeros(n_case, dtype=np.int64) for k in ("mode", "order")}
+    for i, r in enumerate(results):
+        if r.status != "ok":
+            continue
+        k, n = r.arrays["frequency_hz"].shape
+        speeds[i, :k] = r.arrays["speed_rad_s"]
+        for name, a in fields.items():
+            a[i, :k, :n] = r.arrays[name]
+        for key, a in {**margin, **margin_int}.items():
+            a[i] = r.arrays[f"margin_{key}"]
+    whirl = np.where(np.isnan(fields["forward_fraction"]), "",
+                     np.where(fields["forward_fraction"] >= 0.5, "forward", "backward"))
+    dims = ("case", "speed", "mode")
+    data = {
+        "frequency_hz": (dims, fields["frequency_hz"],
+                         {"units": "Hz", "long_name": "damped natural frequency"}),
+        "growth_rate_1_s": (dims, fields["growth_rate_1_s"],
+                            {"units": "1/s", "long_name": "growth rate Re(lambda)"}),
+        "whirl": (dims, whirl.astype(object),
+                  {"units": "", "long_name": "whirl by majority of kinetic energy "
+                   "(forward, backward; empty where a case has fewer modes or speeds)"}),
+        "forward_fraction": (dims, fields["forward_fraction"],
+                             {"units": "1", "long_name": "forward-whirl share of the "
+                              "kinetic energy"}),
+        "growth_rate_tolerance_1_s": (dims, fields["growth_rate_tolerance_1_s"],
+                                      {"units": "1/s", "long_name": "error bound of the "
+                                       "growth rate"}),
+        "unstable": (dims, fields["growth_rate_1_s"] > fields["growth_rate_tolerance_1_s"],
+                     {"units": "", "long_name": "growth beyond the solve's error bound"}),
+        "status": (("case",), np.array([r.status for r in results], dtype=object),
+                   {"units": ""}),
+        "error": (("case",), np.array([r.error for r in results], dtype=object),
+                  {"units": ""}),
+        "wall_time_s": (("case",), np.array([r.wall_time_s for r in results]),
+                        {"units": "s", "long_name": "wall time of the case on its worker"}),
+        "nearest_margin_percent": (("case",), margin["margin_percent"], {
+            "units": "%", "long_name": "nearest engine-order resonance margin in the "
+            "operating range (0: a crossing inside it)"}),
+        "nearest_margin_mode": (("case",), margin_int["mode"], {"units": ""}),
+        "nearest_margin_order": (("case",), margin_int["order"], {"units": ""}),
+        "nearest_margin_speed_rad_s": (("case",), margin["speed_rad_s"], {"units": "rad/s"}),
+    }
+    coords = {"case": ("case", np.arange(n_case), {"units": ""}),
+              "mode": ("mode", np.arange(1, n_mode + 1),
+                       {"units": "", "long_name": "tracked curve (1-based)"}),
+              "case_key": ("case", np.array([c.key for c in study.cases], dtype=object),
+                           {"units": "", "long_name": "hash of the base file and the keys"})}
+    same_speeds = ok and all(np.array_equal(r.arrays["speed_rad_s"], ok[0].arrays[
+        "speed_rad_s"]) for r in ok)
+    if same_speeds:
+        coords["speed_rad_s"] = ("speed", ok[0].arrays["speed_rad_s"], {"units": "rad/s"})
+    else:
+        data["speed_rad_s"] = (("case", "speed"), speeds, {"units": "rad/s"})
+    for dotted in study.keys:
+        coords[dotted] = ("case", _coordinate([_effective(study, c, dotted)
+                                               for c in study.cases]),
+                          {"units": "", "long_name": f"model-file key {dotted}"})
+    return xr.Dataset(data, coords=coords, attrs={
+        "title": f"bladeshaft study {study.path.name}",
+        "base_model": study.base_path.name, "frame": "see the base model's [analysis]"})
+
+
+def _atomic(path: Path, write) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_study(folder: Path, study, results) -> list[dict]:
+    """Write ``study.nc`` and ``cases.csv`` (each atomically); return the table rows."""
+    ds = study_dataset(study, results)
+    _atomic(folder / "study.nc", lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
+    rows = []
+    for case, r, i in zip(study.cases, results, range(len(results)), strict=True):
+        row = {"case": case.index, "case_key": case.key}
+        for dotted in study.keys:
+            v = _effective(study, case, dotted)
+            row[dotted] = v if isinstance(v, int | float | str | bool) else json.dumps(v)
+        row.update(status=r.status, error=r.error, wall_time_s=f"{r.wall_time_s:.3f}",
+                   nearest_margin_percent=f"{float(ds.nearest_margin_percent[i]):.4g}",
+                   nearest_margin_mode=int(ds.nearest_margin_mode[i]),
+                   nearest_margin_order=int(ds.nearest_margin_order[i]),
+                   nearest_margin_speed_rad_s=f"{float(ds.nearest_margin_speed_rad_s[i]):.6g}")
+        rows.append(row)
+
+    def write_csv(tmp):
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]) if rows else ["case"])
+            w.writeheader()
+            w.writerows(rows)
+
+    _atomic(folder / "cases.csv", write_csv)
+    return rows

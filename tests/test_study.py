@@ -1,0 +1,189 @@
+"""Parameter studies on Dask (bladeshaft.study): the study file, a real 2-worker
+LocalCluster, the gathered dataset, failures, reruns, a worker killed mid-study."""
+
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import signal
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bladeshaft.cli import main
+from bladeshaft.io.output import OutputError
+from bladeshaft.io.study_output import StudyFolder
+from bladeshaft.study import StudyError, load_study, run_study
+
+xr = pytest.importorskip("xarray")
+distributed = pytest.importorskip("dask.distributed")
+
+FAN = Path(__file__).resolve().parents[1] / "examples" / "lumped_fan"
+
+
+def _base(tmp_path: Path, speeds: str = "{start = 0.0, stop = 600.0, num = 31}") -> Path:
+    """The shipped lumped fan as a base model in tmp_path (its disk file beside it)."""
+    shutil.copy(FAN / "disk.npz", tmp_path / "disk.npz")
+    text = (FAN / "model.toml").read_text()
+    text = text.replace("speeds_rad_s = {start = 0.0, stop = 600.0, num = 61}",
+                        f"speeds_rad_s = {speeds}")
+    path = tmp_path / "model.toml"
+    path.write_text(text)
+    return path
+
+
+def _study(tmp_path: Path, body: str, name: str = "study.toml") -> Path:
+    path = tmp_path / name
+    path.write_text('base = "model.toml"\n' + body)
+    return path
+
+
+# -- the study file: named errors before any case runs ----------------------------------
+def test_grid_is_a_full_factorial_in_file_order(tmp_path):
+    _base(tmp_path)
+    study = load_study(_study(tmp_path, '[grid]\n"shaft.EI" = [1e6, 2e6, 3e6]\n'
+                                        '"disk.n_modes" = [2, 4]\n'))
+    assert study.keys == ("shaft.EI", "disk.n_modes")
+    assert [c.overrides for c in study.cases][:2] == [
+        (("shaft.EI", 1e6), ("disk.n_modes", 2)), (("shaft.EI", 1e6), ("disk.n_modes", 4))]
+    assert len(study.cases) == 6 and len({c.key for c in study.cases}) == 6
+    doc = study.model_document(study.cases[1])
+    assert doc["shaft"]["EI"] == 1e6 and doc["disk"]["n_modes"] == 4
+    assert study.base["shaft"]["EI"] == 5.6e6  # the base document is not modified
+
+
+@pytest.mark.parametrize("body, message", [
+    ('[grid]\n"shaft.EJ" = [1.0]\n', "'shaft.EJ' is not a model-file key"),
+    ('[grid]\n"rotor.EI" = [1.0]\n', "the base model has no table [rotor]"),
+    ('[grid]\n"shaft.EI" = ["stiff"]\n', "'shaft.EI' is a string"),
+    ('[grid]\n"analysis.coriolis" = [1]\n', "'analysis.coriolis' is a number"),
+    ('[grid]\n"shaft" = [1.0]\n', "must name a model-file key by its dotted name"),
+    ('[grid]\n"shaft.EI" = []\n', "non-empty list"),
+    ('[grid]\n"shaft.EI" = [1.0]\n[[case]]\n"shaft.EI" = 2.0\n', "not both"),
+    ('[[case]]\n"shaft.length" = true\n', "'shaft.length' is a boolean"),
+    ('nodes = 3\n[grid]\n"shaft.EI" = [1.0]\n', "unknown key(s) ['nodes']"),
+])
+def test_bad_study_files_are_named_errors(tmp_path, body, message):
+    _base(tmp_path)
+    with pytest.raises(StudyError, match=None) as info:
+        load_study(_study(tmp_path, body))
+    assert message in str(info.value)
+
+
+def test_missing_base_file_is_named(tmp_path):
+    path = tmp_path / "study.toml"
+    path.write_text('base = "nowhere.toml"\n[grid]\n"shaft.EI" = [1.0]\n')
+    with pytest.raises(StudyError, match="base model file not found: .*nowhere.toml"):
+        load_study(path)
+    assert main(["study", str(path), "--out", str(tmp_path / "out")]) == 1
+
+
+def test_a_key_absent_from_the_base_but_known_to_the_parser_is_accepted(tmp_path):
+    _base(tmp_path)
+    study = load_study(_study(tmp_path, '[grid]\n"disk.damping_ratio" = [0.0, 0.01]\n'))
+    assert study.keys == ("disk.damping_ratio",)
+
+
+def test_a_concurrent_study_into_the_same_folder_is_refused(tmp_path):
+    with StudyFolder(tmp_path / "out"):
+        with pytest.raises(OutputError, match="another study is writing"):
+            StudyFolder(tmp_path / "out").__enter__()
+    (tmp_path / "out" / "notes.txt").write_text("mine")
+    with pytest.raises(OutputError, match="holds files a study did not write"):
+        StudyFolder(tmp_path / "out")
+
+
+# -- a real study on a 2-worker LocalCluster ----------------------------------------------
+def test_study_on_a_local_cluster_equals_analyze_and_resumes(tmp_path, capsys):
+    from bladeshaft.analysis import analyze
+
+    _base(tmp_path)
+    study = _study(tmp_path, '[[case]]\n"shaft.EI" = 2.8e6\n'
+                             '[[case]]\n"shaft.EI" = 5.6e6\n"disk.damping_ratio" = 0.01\n'
+                             '[[case]]\n"shaft.EI" = -1.0\n')  # the last one fails
+    out = tmp_path / "out"
+    assert main(["study", str(study), "--out", str(out), "--workers", "2"]) == 1  # a failure
+    captured = capsys.readouterr()
+    assert "[3/3]" in captured.err and "2 of 3 cases ok" in captured.out
+
+    ds = xr.load_dataset(out / "study.nc", engine="h5netcdf")
+    assert ds.frequency_hz.dims == ("case", "speed", "mode")
+    assert ds.frequency_hz.attrs["units"] == "Hz" and ds.growth_rate_1_s.attrs["units"] == "1/s"
+    assert ds.speed_rad_s.attrs["units"] == "rad/s" and ds.sizes["speed"] == 31
+    np.testing.assert_array_equal(ds["shaft.EI"], [2.8e6, 5.6e6, -1.0])
+    np.testing.assert_array_equal(ds["disk.damping_ratio"].values[:2], ["null", "0.01"])
+    assert list(ds.status.values) == ["ok", "ok", "failed"]
+    assert "shaft.EI" in str(ds.error.values[2]) or "EI" in str(ds.error.values[2])
+    assert set(np.unique(ds.whirl.values[:2])) == {"forward", "backward"}
+    assert np.all(np.isnan(ds.frequency_hz.values[2]))
+    with open(out / "cases.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["status"] for r in rows] == ["ok", "ok", "failed"]
+    assert rows[2]["error"] and rows[2]["shaft.EI"] == "-1.0"
+    assert float(rows[0]["wall_time_s"]) > 0 and rows[0]["nearest_margin_percent"] != "nan"
+
+    # every case's numbers equal those of analyze on the same model file
+    for i, (ei, extra) in enumerate([("2.8e6", ""), ("5.6e6", "damping_ratio = 0.01\n")]):
+        text = (tmp_path / "model.toml").read_text().replace("EI = 5.6e6", f"EI = {ei}")
+        text = text.replace('[disk]\nmodes = "disk.npz"\n', f'[disk]\nmodes = "disk.npz"\n'
+                                                            f'{extra}')
+        model = tmp_path / f"case{i}.toml"
+        model.write_text(text)
+        result = analyze(model, tmp_path / f"analyze{i}", plots=False)
+        np.testing.assert_array_equal(ds.frequency_hz.values[i], result.campbell.frequency_hz)
+        np.testing.assert_array_equal(ds.growth_rate_1_s.values[i],
+                                      result.campbell.growth_rate_1_s)
+        np.testing.assert_array_equal(ds.whirl.values[i], result.campbell.whirl)
+
+    # a rerun skips the two finished cases and runs the failed one again
+    stamps = {p.name: p.stat().st_mtime_ns for p in (out / "cases").iterdir()}
+    log = []
+    rows = run_study(study, out, n_workers=1, log=log.append)
+    assert "2 already done, 1 to run" in log[0]
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "cases").iterdir()} == stamps
+    assert [r["status"] for r in rows] == ["ok", "ok", "failed"]
+
+
+def test_a_worker_killed_mid_study_loses_no_case(tmp_path):
+    """A real LocalCluster with 2 worker processes; one is killed (SIGKILL) once the first
+    case has been stored. The scheduler reruns its tasks elsewhere (the nanny restarts the
+    worker); a case past Dask's retry limit would be recorded as failed and run by the
+    rerun. Either way every case ends ok."""
+    from dask.distributed import Client, LocalCluster
+
+    _base(tmp_path, speeds="{start = 0.0, stop = 600.0, num = 4000}")  # ~0.5 s a case
+    study = _study(tmp_path, '[grid]\n"shaft.EI" = [2e6, 3e6, 4e6, 5e6, 6e6, 7e6, 8e6, 9e6]\n')
+    out = tmp_path / "out"
+    killed = []
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        pids = list(client.run(os.getpid).values())
+
+        def killer():
+            deadline = time.monotonic() + 60
+            while time.monotonic() < deadline:
+                cases = out / "cases"
+                if cases.is_dir() and any(p.suffix == ".npz" for p in cases.iterdir()):
+                    os.kill(pids[0], signal.SIGKILL)
+                    killed.append(time.monotonic())
+                    return
+                time.sleep(0.02)
+
+        thread = threading.Thread(target=killer)
+        thread.start()
+        start = time.monotonic()
+        rows = run_study(study, out, scheduler=cluster.scheduler_address)
+        thread.join()
+        assert killed, "the worker was not killed while the study ran"
+        first = [r["status"] for r in rows]
+        if first != ["ok"] * 8:  # past the retry limit: the rerun completes the study
+            rows = run_study(study, out, scheduler=cluster.scheduler_address)
+        print(f"killed worker {pids[0]} {killed[0] - start:.2f} s into the study; first run "
+              f"{first.count('ok')}/8 ok")
+    assert [r["status"] for r in rows] == ["ok"] * 8
+    ds = xr.load_dataset(out / "study.nc", engine="h5netcdf")
+    assert not np.any(np.isnan(ds.frequency_hz.values))
