@@ -1,5 +1,4 @@
-"""Command line: ``bladeshaft analyze MODEL.toml --out DIR``, ``bladeshaft study STUDY.toml
---out DIR``.
+"""Command line: ``bladeshaft analyze MODEL --out DIR`` and ``bladeshaft study STUDY --out DIR``.
 
 One error boundary: every failure bladeshaft expects ends in a one-line message naming the
 input and a non-zero exit status, never a traceback: bad input and numerical failures
@@ -98,7 +97,8 @@ _ARGV: str | None = None
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit status.
 
-    0 success, 1 bad input or a failure (one line on stderr), 2 a usage error, 130
+    0 success, 1 bad input or a failure (one line on stderr; for a study, any failed
+    case), 2 a usage error, 130
     interrupted (Ctrl-C).
     """
     global _ARGV
@@ -106,11 +106,11 @@ def main(argv: list[str] | None = None) -> int:
     warnings.showwarning = _show_warning
     _ARGV = None if argv is None else " ".join(["bladeshaft", *argv])
     try:
-        cli.main(args=argv, prog_name="bladeshaft", standalone_mode=False)
+        status = cli.main(args=argv, prog_name="bladeshaft", standalone_mode=False)
+        if isinstance(status, int) and status:  # a command's Exit (a study with failures)
+            return status
     except click.exceptions.ClickException as exc:
         exc.show()
-        return exc.exit_code
-    except click.exceptions.Exit as exc:
         return exc.exit_code
     except (KeyboardInterrupt, click.exceptions.Abort):
         _stderr("interrupted: nothing was written (previous results are unchanged)")
