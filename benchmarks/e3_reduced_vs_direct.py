@@ -41,9 +41,11 @@ def main():
     sector = cyclic_sector(sector_mesh(spec.fe_params))
     annulus = full_annulus(sector)
     _, _, k_sigma = sector_prestress(sector)
+    t_solve = time.perf_counter()
     lam = harmonic1_rotating_eigen(sector, annulus, shaft.stiffness, SPEED, 0.0, 2 * N_COMPARED,
                                    k_sigma_sector=k_sigma)
     direct = np.sort(lam[lam.imag > 0].imag)[:N_COMPARED]
+    t_solve = time.perf_counter() - t_solve
     t_direct = time.perf_counter() - t
     print(f"direct harmonic-1 solve ({3 * sector.n_points} sector DOFs): {t_direct:.1f} s")
     print("lowest coupled rotating-frame frequencies [Hz]: "
@@ -62,6 +64,9 @@ def main():
     t_red = time.perf_counter() - t
     print(f"one reduced solve, b = 6: {1e3 * t_red:.1f} ms; direct / reduced = "
           f"{t_direct / t_red:.0f}")
+    print(f"time per speed: direct {t_solve:.2f} s (the solve alone, after the sector "
+          f"assembly and prestress), reduced b = 6 {1e3 * t_red:.1f} ms "
+          f"({t_solve / t_red:.0f}x)")
 
 
 if __name__ == "__main__":
