@@ -34,7 +34,6 @@ sweeps and the FE solves call it); :func:`run` and :func:`analyze` take one
 
 from __future__ import annotations
 
-import dataclasses
 import time
 import warnings
 from collections.abc import Callable, Iterator
@@ -328,15 +327,16 @@ def strip_step(spec, *, progress: StepProgress | None = None) -> StripConvergenc
     """Rotating frequencies against coarse strip breakdowns of the FE blades."""
     if spec.convergence is None or not spec.convergence.strips:
         return None
-    from . import fe
+    from .io.fe_products import strip_breakdowns
 
     conv = spec.convergence
     tick = _counted(progress, len(conv.strips) + 1)
-    breakdowns = fe.strip_breakdowns(spec.fe_params, conv.strips)
+    breakdowns = strip_breakdowns(spec.fe_params, conv.strips,
+                                  cache=getattr(spec, "fe_cache", None))
     tick()
     rows = []
     for breakdown in breakdowns:
-        coarse = dataclasses.replace(spec.rotor.disk, **breakdown)
+        coarse = spec.rotor.disk.with_strips(**breakdown)
         rows.append(modal_convergence(coarse, conv.speed_rad_s, coriolis=spec.analysis.coriolis,
                                       stiffening_source="strips").frequency_hz[-1])
         tick()
@@ -348,7 +348,7 @@ def interference_step(spec, log: Log | None = None, *, progress: StepProgress | 
     """The ZZENF data of every nodal diameter and the engine-order margins."""
     if spec.interference is None:
         return None, ()
-    from . import fe
+    from .io.fe_products import interference_diagram
 
     it = spec.interference
     if log is not None and progress is None:
@@ -356,8 +356,8 @@ def interference_step(spec, log: Log | None = None, *, progress: StepProgress | 
             "(FE sector solves) ...")
     if progress is not None:
         progress(0, 1 + (spec.fe_params.n_blades // 2 + 1) * len(it.speeds_rad_s))
-    diagram = fe.nodal_diameter_campbell(spec.fe_params, it.speeds_rad_s, it.n_modes,
-                                         progress=progress)
+    diagram = interference_diagram(spec.fe_params, it.speeds_rad_s, it.n_modes,
+                                   cache=getattr(spec, "fe_cache", None), progress=progress)
     margins = tuple(
         m for i, speed in enumerate(diagram.speeds_rad_s) if speed > 0
         for m in interference_margins(diagram.frequency_hz[i], diagram.nodal_diameters,

@@ -209,7 +209,7 @@ def campbell_diagram(
     if xs:
         ax.plot(*_with_gaps(xs, ys), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
         entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6),
-                        "engine orders k$\\Omega$ (kEO)"))
+                        "engine orders kΩ (kEO)"))
     shown = [r for r in resonances if r.frequency_hz <= top]
     if shown:
         ax.plot([r.speed_rad_s for r in shown], [r.frequency_hz for r in shown],
@@ -231,7 +231,7 @@ def campbell_diagram(
         sec = ax.secondary_xaxis("top", functions=(lambda w: w * RPM_PER_RAD_S,
                                                    lambda r: r / RPM_PER_RAD_S))
         sec.set_xlabel("spin speed [rpm]")
-    return _finish(ax, entries, xlabel="spin speed $\\Omega$ [rad/s]",
+    return _finish(ax, entries, xlabel="spin speed Ω [rad/s]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
                    title=title or "Campbell diagram")
 
@@ -260,10 +260,10 @@ def stiffness_diagram(
     ax.set_ylim(0, top)
     entries += _whirl_entries() + curves
     return _finish(ax, entries,
-                   xlabel="shaft bending stiffness EI [N m$^2$]" if ei_n_m2 is not None
+                   xlabel="shaft bending stiffness EI [N m²]" if ei_n_m2 is not None
                    else "shaft stiffness scale [-]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
-                   title=title or f"frequency vs shaft stiffness, $\\Omega$ = "
+                   title=title or f"frequency vs shaft stiffness, Ω = "
                    f"{sweep.speed_rad_s[0]:g} rad/s", which="both")
 
 
@@ -302,7 +302,7 @@ def convergence_diagram(convergence: Sequence[ModalConvergence], *, ax=None,
     speed = convergence[0].speed_rad_s
     return _finish(ax, entries, xlabel="number of nonrotating ND = 1 mode pairs b [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
-                   title=title or f"convergence in disk modes, $\\Omega$ = {speed:g} rad/s")
+                   title=title or f"convergence in disk modes, Ω = {speed:g} rad/s")
 
 
 def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
@@ -347,7 +347,7 @@ def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
     ax.set_ylim(0, top)
     return _finish(ax, entries, xlabel="nodal diameter [-]",
                    ylabel="natural frequency [Hz] (rotating frame, hub clamped)",
-                   title=title or f"interference (ZZENF) diagram, $\\Omega$ = "
+                   title=title or f"interference (ZZENF) diagram, Ω = "
                    f"{speed_rad_s:g} rad/s")
 
 
@@ -386,7 +386,7 @@ def strip_convergence_diagram(strips: StripConvergence, *,
     ax.set_ylim(0, top)
     return _finish(ax, entries, xlabel="strips per blade: radial x tangential [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
-                   title=title or f"convergence in strips, $\\Omega$ = "
+                   title=title or f"convergence in strips, Ω = "
                    f"{strips.speed_rad_s:g} rad/s")
 
 
@@ -407,7 +407,7 @@ def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None,
     if max_frequency_hz is not None:
         top = min(top, float(max_frequency_hz))
     pairs = f"{case.n_modes} disk mode pair{'s' if case.n_modes != 1 else ''}"
-    title = (f"frequency vs shaft stiffness, $\\Omega$ = {case.speed_rad_s:g} rad/s, {pairs}"
+    title = (f"frequency vs shaft stiffness, Ω = {case.speed_rad_s:g} rad/s, {pairs}"
              f"{'' if case.coriolis else ', Coriolis neglected'}")
     return stiffness_diagram(case.coupled, uncoupled=unc, ei_n_m2=ei_n_m2,
                              max_frequency_hz=top, title=title, ax=ax)
@@ -449,7 +449,7 @@ def critical_speed_map_diagram(cmap: CriticalSpeedMap, *, ax=None, title: str | 
         ax.set_ylim(0.8 * finite.min(), cmap.max_speed_rad_s)
     return _finish(ax, _labelled(ax),
                    xlabel="common bearing stiffness k [N/m] (isotropic, undamped)",
-                   ylabel="critical speed $\\Omega$ [rad/s]",
+                   ylabel="critical speed Ω [rad/s]",
                    title=title or "undamped critical speed map", which="both")
 
 
@@ -551,7 +551,9 @@ def save_main_job_figures(result: AnalysisResult, out_dir, *,
     written = []
     for name, ax in main_job_figures(result):
         path = Path(out_dir) / name
-        ax.figure.savefig(path, dpi=130)
+        # zlib level 1: a third of the encoding time of the default level 6 for files
+        # about 15 % larger; the pixels are the same
+        ax.figure.savefig(path, dpi=130, pil_kwargs={"compress_level": 1})
         plt.close(ax.figure)
         written.append(path)
         if progress is not None:

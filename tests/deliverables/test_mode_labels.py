@@ -42,8 +42,11 @@ def test_stiff_shaft_low_modes_are_disk_modes(disk):
     np.testing.assert_allclose(sweep.frequency_hz[1][order],
                                modes.eigenvalues.imag / (2 * np.pi), rtol=1e-9)
     split = sweep.energy_split
+    # the shaft is 1e8 times stiffer than the example's, so the eigenvector of a disk mode
+    # is only as accurate as eps (omega_shaft / omega_disk)^2 ~ 1e-7: the two solves (a
+    # batch of two speeds, and one speed alone) agree on the shares to that, not to 1e-9
     for g, name in enumerate(split.groups):
-        np.testing.assert_allclose(split.share[1][order, g], shares[name], atol=1e-9)
+        np.testing.assert_allclose(split.share[1][order, g], shares[name], atol=1e-6)
     # the 2b = 6 lowest modes: pair n alone, forward and backward; shaft share ~0
     low = order[:6]
     assert np.all(sweep.shaft_share[1][low] < 1e-3)

@@ -107,6 +107,7 @@ from ..errors import ModelError
 from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
 from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
 from ..shaft import COEFFICIENTS, BeamShaft, Bearing, MatrixShaft, RigidDisk, load_shaft_npz
+from .cache import ArrayCache
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
@@ -224,6 +225,7 @@ class ModelFile:
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
     mode_shapes: ModeShapesSpec | None = None
+    fe_cache: object | None = None  # bladeshaft.io.cache.ArrayCache of its FE products
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -656,6 +658,36 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         raise ModelError(f"{path}: invalid TOML ({exc})") from None
     except RecursionError:
         raise ModelError(f"{path}: nested too deeply to be a model file") from None
+    return model_from_mapping(doc, path=path, log=log, cache_dir=cache_dir, progress=progress)
+
+
+def model_from_mapping(doc: dict, *, path: str | Path,
+                       log: Callable[[str], None] | None = None,
+                       cache_dir: str | Path | None = None,
+                       progress: Callable[[int, int], None] | None = None) -> ModelFile:
+    """Validate an already parsed model file (the dict ``tomllib`` gives).
+
+    The entry point for a model changed in memory (a study case): the same parsers and
+    checks as :func:`load_model`, file names inside resolved against ``path``'s folder.
+
+    Parameters
+    ----------
+    doc : dict
+        The TOML document.
+    path : str or Path
+        The model file it stands for (named in messages, and the base of relative file
+        names; it need not exist).
+    log, cache_dir, progress
+        As in :func:`load_model`.
+
+    Raises
+    ------
+    ModelError
+        With the offending key named, for any missing, unknown or invalid entry.
+    """
+    path = Path(path)
+    if not isinstance(doc, dict):
+        raise ModelError(f"{path}: a model must be a table of sections")
     unknown = sorted(set(doc) - set(_SECTIONS))
     if unknown:
         raise ModelError(f"{path}: unknown section(s) {unknown}; allowed: {sorted(_SECTIONS)}")
@@ -708,4 +740,6 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         fe_params=fe_params,
         mode_shapes=(_mode_shapes(doc["mode_shapes"], rotor, analysis)
                      if "mode_shapes" in doc else None),
+        fe_cache=(ArrayCache(cache_dir) if fe_params is not None
+                  and as_bool(doc["disk"].get("cache", True), name="disk.cache") else None),
     )
