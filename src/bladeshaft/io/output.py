@@ -50,6 +50,29 @@ except ImportError:  # pragma: no cover - not POSIX
     fcntl = None
 
 
+def lock_beside(target: Path, who: str):
+    """An exclusive lock on ``.NAME.lock`` beside ``target``: the open file holding it.
+
+    A POSIX advisory lock, released when the file is closed or the process dies (even by
+    SIGKILL), so a killed run never leaves the folder locked. Raises :class:`OutputError`
+    naming ``who`` holds it when another process does.
+    """
+    target = Path(target)
+    lock_path = target.absolute().parent / f".{target.name}.lock"
+    try:
+        handle = open(lock_path, "a")  # noqa: SIM115 (held by the caller)
+    except OSError as exc:
+        raise OutputError(f"cannot write beside {target} ({exc.strerror or exc})") from None
+    try:
+        if fcntl is not None:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.close()
+        raise OutputError(f"another {who} is writing {target} (lock {lock_path}); wait for "
+                          "it or choose another --out") from None
+    return handle
+
+
 class OutputFolder:
     """Write a run's outputs into ``target`` as a whole, or not at all.
 
@@ -111,18 +134,7 @@ class OutputFolder:
     def __enter__(self) -> OutputFolder:
         parent = self._parent()
         name = self.target.name
-        lock_path = parent / f".{name}.lock"
-        try:
-            self._lock = open(lock_path, "a")  # noqa: SIM115 (held until __exit__)
-            if fcntl is not None:
-                fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._lock.close()
-            self._lock = None
-            raise OutputError(f"another bladeshaft run is writing {self.target} (lock "
-                              f"{lock_path}); wait for it or choose another --out") from None
-        except OSError as exc:
-            raise OutputError(f"cannot write into {parent} ({exc.strerror or exc})") from None
+        self._lock = lock_beside(self.target, "bladeshaft run")
         self.check()  # again, under the lock: the folder may have changed meanwhile
         self.path = Path(tempfile.mkdtemp(prefix=f".{name}.partial-", dir=parent))
         return self

@@ -33,14 +33,9 @@ from pathlib import Path
 import numpy as np
 
 from .cache import ArrayCache
-from .output import OutputError
+from .output import OutputError, lock_beside
 
 __all__ = ["StudyFolder", "study_dataset", "write_study"]
-
-try:  # POSIX advisory locks vanish with the process that holds them, even on SIGKILL
-    import fcntl
-except ImportError:  # pragma: no cover - not POSIX
-    fcntl = None
 
 _OWN = {"study.nc", "cases.csv", "cases"}
 
@@ -79,19 +74,7 @@ class StudyFolder:
         except OSError as exc:
             raise OutputError(f"cannot create the folder {self.path} "
                               f"({exc.strerror or exc})") from None
-        lock_path = self.path.absolute().parent / f".{self.path.name}.lock"
-        try:
-            self._lock = open(lock_path, "a")  # noqa: SIM115 (held until __exit__)
-            if fcntl is not None:
-                fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._lock.close()
-            self._lock = None
-            raise OutputError(f"another study is writing {self.path} (lock {lock_path}); "
-                              "wait for it or choose another --out") from None
-        except OSError as exc:
-            raise OutputError(f"cannot write beside {self.path} ({exc.strerror or exc})"
-                              ) from None
+        self._lock = lock_beside(self.path, "study")
         self.check()  # again, under the lock
         self._cache = ArrayCache(self.path / "cases")
         return self
