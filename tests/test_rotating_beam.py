@@ -85,3 +85,22 @@ def test_strip_masses_scale_the_tension():
     np.testing.assert_allclose(
         strip_stiffness(dataclasses.replace(disk, radial_strip_mass=2 * same)), 2 * base,
         atol=2 * tol)
+
+
+def test_another_strip_breakdown_reuses_every_integral_but_the_strips():
+    """``with_strips`` on a disk whose integrals exist recomputes the strip term only; the
+    result equals a disk built from scratch with those strips, term by term."""
+    import dataclasses
+
+    disk = beam_rotor_disk(hub_radius=1.0, n_elements=10, n_modes=3)
+    _ = disk.integrals
+    half = disk.radial_strips[:, ::2]
+    fast = disk.with_strips(radial_strips=half)
+    fresh = dataclasses.replace(disk, radial_strips=half)
+    for f in dataclasses.fields(fast.integrals):
+        a, b = getattr(fast.integrals, f.name), getattr(fresh.integrals, f.name)
+        if b is None:  # this disk has no geometric stiffness
+            assert a is None
+            continue
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-13 * np.abs(b).max())
+    assert fast.integrals.mass is disk.integrals.mass  # shared, not recomputed

@@ -18,6 +18,7 @@ Coordinates and units (SI throughout)
 from __future__ import annotations
 
 import copy
+import dataclasses
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -27,7 +28,7 @@ import scipy.sparse.linalg as spla
 
 from ._validate import as_array, as_float, as_int, as_strips
 from .errors import ModelError
-from .integrals import DiskIntegrals, disk_integrals, mass_form
+from .integrals import DiskIntegrals, disk_integrals, mass_form, strip_integral
 from .symmetry import pair_rotation, sector_permutation, sector_shift
 
 __all__ = ["HUB_DOFS", "BladedDisk", "coordinate_names", "MAX_CYCLIC_TOLERANCE"]
@@ -441,6 +442,13 @@ class BladedDisk:
         for key, value in checked.items():
             object.__setattr__(new, key, value)
         new.__dict__.pop("integrals", None)
+        if "integrals" in self.__dict__:  # only the strip term depends on the strips
+            new.__dict__["integrals"] = dataclasses.replace(self.integrals, strips=strip_integral(
+                nodes=new.nodes, mass=new.mass, fields_=new.fields,
+                strip_families=((new.radial_strips, new.radial_strip_mass),
+                                (new.tangential_strips, new.tangential_strip_mass)),
+                pair_rotation=pair_rotation(2 + new.n_modes),
+                tolerance=new.cyclic_tolerance))
         return new
 
     def truncated(self, n_modes: int) -> BladedDisk:

@@ -24,7 +24,7 @@ import scipy.sparse as sp
 
 from .errors import ModelError
 
-__all__ = ["DiskIntegrals", "mass_form", "strip_stiffness", "cyclic_average"]
+__all__ = ["DiskIntegrals", "mass_form", "strip_stiffness", "strip_integral", "cyclic_average"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -219,20 +219,34 @@ def disk_integrals(*, nodes, mass, mass_operator, fields_, inertia_gram, frequen
     damping = np.zeros((n, n))
     damping[4:, 4:] = np.diag(np.repeat(2.0 * damping_ratio * omega_n, 2))
 
-    def padded(k_disk: np.ndarray | None, name: str) -> np.ndarray | None:
-        if k_disk is None:
-            return None
-        out = np.zeros((n, n))
-        out[4:, 4:] = k_disk
-        return cyclic_average(out, j, name=name, tolerance=tolerance)
-
     return DiskIntegrals(
         mass=mass_m,
         gyroscopic=gyro,
         softening=soft,
         elastic=elastic,
-        strips=padded(strip_stiffness(nodes, mass, fields_[:, :, 4:], strip_families),
-                      "strip stiffening"),
-        geometric=padded(geometric_stiffness, "disk.geometric_stiffness"),
+        strips=strip_integral(nodes, mass, fields_, strip_families, pair_rotation=j,
+                              tolerance=tolerance),
+        geometric=_padded(geometric_stiffness, n, j, "disk.geometric_stiffness", tolerance),
         rotating_damping=damping,
     )
+
+
+def _padded(k_disk: np.ndarray | None, n: int, j: np.ndarray, name: str,
+            tolerance: float) -> np.ndarray | None:
+    """A (2b, 2b) modal matrix in the (4 + 2b) coordinates, projected on the commutant."""
+    if k_disk is None:
+        return None
+    out = np.zeros((n, n))
+    out[4:, 4:] = k_disk
+    return cyclic_average(out, j, name=name, tolerance=tolerance)
+
+
+def strip_integral(nodes, mass, fields_, strip_families, *, pair_rotation,
+                   tolerance: float) -> np.ndarray | None:
+    """The strip-method stiffening per ``Omega^2`` in all ``4 + 2b`` coordinates (or None).
+
+    The one integral that depends on the strips: a disk given another strip breakdown
+    (:meth:`BladedDisk.with_strips`) recomputes only this.
+    """
+    return _padded(strip_stiffness(nodes, mass, fields_[:, :, 4:], strip_families),
+                   fields_.shape[2], pair_rotation, "strip stiffening", tolerance)
