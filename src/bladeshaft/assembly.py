@@ -308,10 +308,14 @@ def coefficients(
     coriolis: bool = True,
     centrifugal_stiffening: bool = True,
     stiffening_source: str = "auto",
+    condense: bool = True,
 ) -> MatrixPolynomial:
     """The speed polynomials of ``rotor``'s matrices.
 
-    See the module docstring; the options are those of :func:`assemble`.
+    See the module docstring; the options are those of :func:`assemble`. With
+    ``condense = False`` the coordinates without mass are kept (step 2 is skipped; ``M`` is
+    then singular): the form a forced response solves directly, with loads on any
+    station, which no eigensolver accepts.
 
     Raises
     ------
@@ -321,6 +325,7 @@ def coefficients(
         statically), or a rotor without coordinates.
     """
     as_choice(frame, name="frame", choices=FRAMES)
+    condense = as_bool(condense, name="condense")
     coriolis = as_bool(coriolis, name="coriolis")
     centrifugal_stiffening = as_bool(centrifugal_stiffening, name="centrifugal_stiffening")
     single = rotor.is_single_station
@@ -348,10 +353,12 @@ def coefficients(
             k0[hub, hub] += shaft.stiffness
             c0[hub, hub] += shaft.damping
             pieces.append((shaft.stiffness, np.arange(4)))
-            mass[hub, hub] += np.diag([shaft.mass_kg] * 2 + [shaft.diametral_inertia_kg_m2] * 2)
+            shaft_mass = np.diag([shaft.mass_kg] * 2 + [shaft.diametral_inertia_kg_m2] * 2)
+            mass[hub, hub] += shaft_mass
             # gyroscopic moment of the lumped shaft inertia: Id phi_x'' + Omega Ip phi_y'
             c1[2, 3] += shaft.polar_inertia_kg_m2
             c1[3, 2] -= shaft.polar_inertia_kg_m2
+            _shaft_damping(rotor.shaft_damping, shaft_mass, shaft.stiffness, hub, c0, k1)
     else:
         shaft = rotor.shaft
         st = slice(0, 4 * n_st)
@@ -361,6 +368,7 @@ def coefficients(
         c0[st, st] += shaft.damping
         c1[st, st] += shaft.gyroscopic
         k0[st, st] += shaft.stiffness
+        _shaft_damping(rotor.shaft_damping, shaft.mass, shaft.stiffness, st, c0, k1)
         pieces.append((shaft.stiffness, np.arange(4 * n_st)))
         for d in rotor.rigid_disks:
             s = slice(4 * d.station, 4 * d.station + 4)
@@ -402,8 +410,11 @@ def coefficients(
     for label, uv, speeds, k_tab, c_tab in tables:
         if np.all(where[uv] >= 0):  # a bearing at a clamped station acts on nothing
             kept_tables.append((label, where[uv], speeds, k_tab, c_tab))
-    parts, kept_tables, reduce, keep = _condense(parts, kept_tables,
-                                                 tuple(names[i] for i in kept))
+    if condense:
+        parts, kept_tables, reduce, keep = _condense(parts, kept_tables,
+                                                     tuple(names[i] for i in kept))
+    else:
+        reduce, keep = np.eye(kept.size), np.arange(kept.size)
     expansion = np.zeros((size, keep.size))
     expansion[kept] = reduce
     rigid = _rigid_body_modes(_rigid_motions(rotor.positions_m, size), pieces, clamped)
@@ -417,6 +428,28 @@ def coefficients(
                      for label, index, speeds, k_tab, c_tab in kept_tables),
         rigid_body_modes=rigid, expansion=None if identity else readonly(expansion),
         all_coordinates=names)
+
+
+def _shaft_damping(damping, shaft_mass, shaft_stiffness, where: slice, c0, k1) -> None:
+    """Add the shaft's Rayleigh damping (:mod:`bladeshaft.shaft.damping`) in place.
+
+    Stationary: ``C0 += C_s``. Rotating: ``C0 += C_s`` and ``K1 -= C_s J``, the frame change
+    of a damping that commutes with ``J`` (refused otherwise: an anisotropic rotating term
+    has periodic fixed-frame coefficients).
+    """
+    if damping is None:
+        return
+    c_s = damping.matrix(shaft_mass, shaft_stiffness)
+    c0[where, where] += c_s
+    if damping.frame == "stationary":
+        return
+    j = pair_rotation(c_s.shape[0] // 2)
+    scale = float(np.max(np.abs(c_s), initial=0.0))
+    if np.max(np.abs(c_s @ j - j @ c_s), initial=0.0) > 1e-9 * scale:
+        raise ModelError("rotating shaft damping needs an isotropic shaft (its mass and "
+                         "stiffness must commute with the pair rotation J); give "
+                         "frame = 'stationary' or an isotropic shaft")
+    k1[where, where] -= c_s @ j
 
 
 def _condense(parts, tables, names):

@@ -30,11 +30,12 @@ import numpy as np
 from ._validate import as_array, as_choice, as_int, as_positive_float
 from .disk import HUB_DOFS, BladedDisk, coordinate_names
 from .errors import ModelError
-from .shaft import BeamShaft, Bearing, MatrixShaft, RigidDisk
+from .shaft import BeamShaft, Bearing, MatrixShaft, RayleighDamping, RigidDisk
 from .symmetry import pair_rotation
 
 __all__ = ["HUB_DOFS", "SHAFT_KINDS", "BladedDisk", "Shaft", "Rotor", "MountedDisk",
-           "RigidDisk", "Bearing", "BeamShaft", "MatrixShaft", "coordinate_names",
+           "RigidDisk", "Bearing", "BeamShaft", "MatrixShaft", "RayleighDamping",
+           "coordinate_names",
            "cantilever_stiffness", "disk_coordinate_names"]
 
 SHAFT_KINDS = ("cantilever", "matrix", "rigid")
@@ -214,17 +215,28 @@ class Rotor:
         one fixes its station). None at all is a free-free rotor.
     disks : sequence of MountedDisk or RigidDisk
         Whole rotor only: the disks, each at a station (several at one station add).
+    shaft_damping : RayleighDamping, optional
+        Rayleigh damping of the shaft's own matrices, rotating (internal) or stationary
+        (:mod:`bladeshaft.shaft.damping`); not for a rigid shaft.
     """
 
     disk: BladedDisk | None = None
     shaft: Shaft | BeamShaft | MatrixShaft | None = None
     bearings: tuple[Bearing, ...] = ()
     disks: tuple[MountedDisk | RigidDisk, ...] = ()
+    shaft_damping: RayleighDamping | None = None
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
         set_(self, "bearings", _as_items(self.bearings, (Bearing,), "bearings"))
         set_(self, "disks", _as_items(self.disks, (MountedDisk, RigidDisk), "disks"))
+        if self.shaft_damping is not None:
+            if not isinstance(self.shaft_damping, RayleighDamping):
+                raise ModelError("rotor.shaft_damping must be a RayleighDamping; got "
+                                 f"{type(self.shaft_damping).__name__}")
+            if isinstance(self.shaft, Shaft) and self.shaft.is_rigid:
+                raise ModelError("a rigid shaft has no matrices to damp: shaft damping needs "
+                                 "a flexible shaft")
         if isinstance(self.shaft, Shaft):
             if not isinstance(self.disk, BladedDisk):
                 raise ModelError("rotor.disk must be a BladedDisk")
@@ -322,7 +334,8 @@ class Rotor:
         coordinates left).
         """
         if self.is_single_station:
-            return None if self.shaft.is_rigid else Rotor(self.disk.truncated(0), self.shaft)
+            return (None if self.shaft.is_rigid
+                    else dataclasses.replace(self, disk=self.disk.truncated(0)))
         disks = tuple(MountedDisk(d.station, d.disk.truncated(0))
                       if isinstance(d, MountedDisk) else d for d in self.disks)
         return dataclasses.replace(self, disks=disks)

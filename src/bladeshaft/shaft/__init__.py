@@ -16,13 +16,15 @@ obeys ``M q'' + (C + speed_rad_s G) q' + K q = f`` in the fixed frame::
 
 Modules: :mod:`~bladeshaft.shaft.elements` (one element's 8 x 8 matrices, the formulas),
 :mod:`~bladeshaft.shaft.beam` (:class:`BeamShaft`), :mod:`~bladeshaft.shaft.bearings`
-(:class:`Bearing`, :class:`RigidDisk`), :mod:`~bladeshaft.shaft.matrices`
+(:class:`Bearing`, :class:`RigidDisk`), :mod:`~bladeshaft.shaft.damping`
+(:class:`RayleighDamping`), :mod:`~bladeshaft.shaft.matrices`
 (:class:`MatrixShaft`, the ``shaft.npz`` format), :mod:`~bladeshaft.shaft.system`
 (:class:`ShaftSystem`, :func:`station_matrices`).
 """
 
 from .beam import STATION_DOFS, BeamShaft
 from .bearings import COEFFICIENTS, Bearing, RigidDisk
+from .damping import SHAFT_DAMPING_FRAMES, RayleighDamping
 from .elements import (
     LOCAL_DOFS,
     ElementMatrices,
@@ -37,11 +39,13 @@ from .system import ShaftSystem, station_coordinate_names, station_matrices
 __all__ = [
     "COEFFICIENTS",
     "LOCAL_DOFS",
+    "SHAFT_DAMPING_FRAMES",
     "STATION_DOFS",
     "BeamShaft",
     "Bearing",
     "ElementMatrices",
     "MatrixShaft",
+    "RayleighDamping",
     "RigidDisk",
     "ShaftSystem",
     "element_matrices",
