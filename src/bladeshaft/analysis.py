@@ -17,6 +17,8 @@
     convergence_step     ModalConvergence, ... rotating frequencies against pairs (Fig. 4)
     strip_step           StripConvergence      ... against strip breakdowns (Fig. 3)
     interference_step    InterferenceDiagram   every nodal diameter (ZZENF), and margins
+    response_step        ResponseResult        forced response to each excitation, orbits,
+                                               the crossing table, frequency responses
 
 and returns an :class:`AnalysisResult`; :func:`analyze` writes it to a folder:
 (with ``[analysis] n_modes`` the results and figures hold the lowest ``n_modes`` modes of
@@ -44,6 +46,15 @@ from .resonance import (
     interference_margins,
     resonances,
 )
+from .response import (
+    CrossingPeak,
+    ForcedResponse,
+    FrequencyResponse,
+    ModalStress,
+    crossing_peaks,
+    forced_response,
+    frequency_response,
+)
 from .shapes import ShaftLineShape, shaft_line_shapes
 from .sweep import (
     CriticalSpeedMap,
@@ -55,8 +66,8 @@ from .sweep import (
     stiffness_sweep,
 )
 
-__all__ = ["AnalysisResult", "StiffnessCase", "StripConvergence", "UncoupledSweeps", "analyze",
-           "run"]
+__all__ = ["AnalysisResult", "ResponseResult", "StiffnessCase", "StripConvergence",
+           "UncoupledSweeps", "analyze", "run"]
 
 Log = Callable[[str], None]
 
@@ -152,6 +163,33 @@ class StripConvergence:
 
 
 @dataclass(frozen=True, eq=False)
+class ResponseResult:
+    """The forced response of a model file (:mod:`bladeshaft.response`).
+
+    Attributes
+    ----------
+    responses : tuple of ForcedResponse
+        One per excitation (``ModelFile.excitations``), over ``[response] speeds_rad_s``.
+    orbits : tuple of ForcedResponse
+        The same excitations at the orbit speeds (default: where each one's largest orbit
+        is).
+    crossings : tuple of CrossingPeak
+        The crossing table: every engine-order crossing of the reported modes in
+        ``crossing_range_rad_s``, with the peak blade amplitudes per unit excitation.
+    crossing_range_rad_s : (low, high)
+        The operating range, else the response speeds' range.
+    frf : FrequencyResponse or None
+        ``[frf]``.
+    """
+
+    responses: tuple[ForcedResponse, ...] = ()
+    orbits: tuple[ForcedResponse, ...] = ()
+    crossings: tuple[CrossingPeak, ...] = ()
+    crossing_range_rad_s: tuple[float, float] | None = None
+    frf: FrequencyResponse | None = None
+
+
+@dataclass(frozen=True, eq=False)
 class AnalysisResult:
     """Everything the main job computed for one model file.
 
@@ -175,6 +213,8 @@ class AnalysisResult:
         Whole rotors on bearings: undamped critical speeds against bearing stiffness.
     shapes : tuple of ShaftLineShape
         Whole rotors: the shaft lines of the modes at the first critical speeds.
+    response : ResponseResult or None
+        The forced response, when the model file has an excitation or ``[frf]``.
     """
 
     spec: object
@@ -189,6 +229,7 @@ class AnalysisResult:
     critical_speeds: tuple[CriticalSpeed, ...] = ()
     critical_speed_map: CriticalSpeedMap | None = None
     shapes: tuple[ShaftLineShape, ...] = ()
+    response: ResponseResult | None = None
 
     @property
     def reported(self) -> Sweep:
@@ -227,7 +268,7 @@ def uncoupled_step(spec) -> UncoupledSweeps:
 def stiffness_case(rotor: Rotor, scale: np.ndarray, speed_rad_s: float, n_modes: int,
                    options: dict) -> StiffnessCase:
     """Coupled and uncoupled sweeps over shaft stiffness for one (speed, b, Coriolis)."""
-    rotor = Rotor(rotor.disk.truncated(n_modes), rotor.shaft)
+    rotor = dataclasses.replace(rotor, disk=rotor.disk.truncated(n_modes))
     coupled = stiffness_sweep(rotor, scale, speed_rad_s, **options)
     flexible, rigid = rotor.uncoupled()
     return StiffnessCase(
@@ -338,6 +379,72 @@ def shapes_step(spec, sweep: Sweep, criticals) -> tuple[ShaftLineShape, ...]:
     return tuple(out)
 
 
+def modal_stresses(spec) -> dict[int, ModalStress]:
+    """The modal stress of every FE disk (index in ``Rotor.disks``), for the stress amplitude.
+
+    Recovered on one sector of each FE disk (:func:`bladeshaft.fe.stress.
+    sector_modal_stress`); disks read from a file have no mesh, hence no stress.
+    """
+    from .fe.stress import sector_modal_stress
+
+    rotor = spec.rotor
+    out = {}
+    for (index, _, disk), params in zip(rotor.flexible_disks, _fe_params_of(spec), strict=True):
+        if params is None or disk.n_modes == 0:
+            continue
+        stress, points = sector_modal_stress(params, disk.nodes, disk.modes)
+        out[index] = ModalStress(stress, points)
+    return out
+
+
+def _fe_params_of(spec) -> list:
+    """The FE parameters of each flexible disk, in the order of ``Rotor.flexible_disks``."""
+    rotor = spec.rotor
+    params = spec.disk_fe_params or (None,) * rotor.n_disks
+    if rotor.is_single_station:
+        return [params[0]]
+    return [params[i] for i, _, _ in rotor.flexible_disks]
+
+
+def response_step(spec, reported: Sweep, found: tuple[Resonance, ...]) -> ResponseResult | None:
+    """The forced response of every excitation, its orbits, the crossing table, the FRFs."""
+    if spec.response is None and spec.frf is None:
+        return None
+    rotor = spec.rotor
+    options = {k: v for k, v in spec.analysis.assembly_options.items() if k != "frame"}
+    stresses = modal_stresses(spec)
+    out = {}
+    if spec.response is not None:
+        rs = spec.response
+        common = dict(stations=rs.stations, stresses=stresses, truncation=rs.truncation,
+                      **options)
+        responses = tuple(forced_response(rotor, e, rs.speeds_rad_s, **common)
+                          for e in spec.excitations)
+        orbits = []
+        for r in responses:
+            speeds = rs.orbit_speeds_rad_s
+            if not speeds:
+                k = int(np.unravel_index(np.argmax(r.major_semi_axis_m),
+                                         r.major_semi_axis_m.shape)[0])
+                speeds = (float(r.speed_rad_s[k]),)
+            orbits.append(forced_response(rotor, r.excitation, speeds, **common))
+        low, high = spec.analysis.operating_range_rad_s or (float(np.min(rs.speeds_rad_s)),
+                                                           float(np.max(rs.speeds_rad_s)))
+        crossings = crossing_peaks(rotor, reported, found, spec.excitations,
+                                   speed_range_rad_s=(low, high),
+                                   reference_station=rs.reference_station, stresses=stresses,
+                                   **options) if reported.frame == "fixed" else ()
+        out.update(responses=responses, orbits=tuple(orbits), crossings=crossings,
+                   crossing_range_rad_s=(low, high))
+    if spec.frf is not None:
+        f = spec.frf
+        out["frf"] = frequency_response(rotor, f.speeds_rad_s, f.frequencies_hz,
+                                        input_station=f.input_station,
+                                        input_coordinate=f.input_coordinate,
+                                        stations=f.stations, **options)
+    return ResponseResult(**out)
+
+
 def run(spec, *, log: Log | None = None) -> AnalysisResult:
     """Every step the model file asks for (module docstring), timed in ``log``."""
     def step(label: str, fn, *args):
@@ -352,11 +459,12 @@ def run(spec, *, log: Log | None = None) -> AnalysisResult:
     uncoupled = step("uncoupled", uncoupled_step, spec)
     diagram, margins = step("interference", interference_step, spec, log)
     criticals = tuple(critical_speeds(reported)) if reported.frame == "fixed" else ()
+    found = tuple(resonances(reported, spec.analysis.engine_orders))
     return AnalysisResult(
         spec=spec,
         campbell=coupled,
         uncoupled=uncoupled,
-        resonances=tuple(resonances(reported, spec.analysis.engine_orders)),
+        resonances=found,
         critical_speeds=criticals,
         critical_speed_map=step("critical speed map", critical_map_step, spec),
         shapes=step("shaft-line shapes", shapes_step, spec, reported, criticals),
@@ -365,6 +473,7 @@ def run(spec, *, log: Log | None = None) -> AnalysisResult:
         strip_convergence=step("convergence in strips", strip_step, spec),
         interference=diagram,
         margins=margins,
+        response=step("forced response", response_step, spec, reported, found),
     )
 
 
@@ -373,7 +482,9 @@ def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool 
             command: str | None = None) -> AnalysisResult:
     """Run everything the model file asks for and write it to ``out_dir``.
 
-    Writes ``results.json`` and ``resonances.csv``, and with ``plots`` ``campbell.png``,
+    Writes ``results.json`` and ``resonances.csv`` (with an excitation also
+    ``response.json``, ``response.nc`` and ``crossings.csv``), and with ``plots``
+    ``campbell.png``,
     ``stiffness_<speed>rad_s_b<n>[_no_coriolis].png``, ``convergence_modes.png``,
     ``convergence_strips.png`` and ``interference_<speed>rad_s.png``. The folder is written
     whole or not at all (:class:`bladeshaft.io.output.OutputFolder`): checked before any
@@ -410,6 +521,10 @@ def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool 
                                                                        cache_dir=cache_dir)
         result = run(spec, log=log)
         write_analysis(folder.path, result, command=command)
+        if result.response is not None:
+            from .io.response_file import write_response
+
+            write_response(folder.path, result)
         if plots:
             from .plot import save_main_job_figures
 

@@ -22,12 +22,15 @@ if TYPE_CHECKING:
     from .analysis import AnalysisResult, StiffnessCase, StripConvergence
     from .fe import InterferenceDiagram
     from .resonance import CriticalSpeed, Resonance
+    from .response import CrossingPeak, ForcedResponse, FrequencyResponse
     from .shapes import ShaftLineShape
     from .sweep import CriticalSpeedMap, ModalConvergence, Sweep
 
 __all__ = ["campbell_diagram", "stiffness_diagram", "convergence_diagram", "interference_diagram",
            "strip_convergence_diagram", "stiffness_case_diagram", "critical_speed_map_diagram",
-           "shaft_line_diagram", "main_job_figures", "save_main_job_figures"]
+           "shaft_line_diagram", "bode_diagram", "polar_diagram", "orbit_diagram",
+           "blade_amplitude_diagram", "crossing_diagram", "frf_diagram", "response_figures",
+           "main_job_figures", "save_main_job_figures"]
 
 
 def _axes(ax):
@@ -353,6 +356,248 @@ def shaft_line_diagram(shapes: Sequence[ShaftLineShape], *, ax=None, title: str 
                    title=title or "deflected shaft line", ncol=1)
 
 
+def _stations(response, stations):
+    if stations is None:
+        return list(range(response.stations.size))
+    where = {int(s): j for j, s in enumerate(response.stations)}
+    missing = [s for s in stations if s not in where]
+    if missing:
+        raise ValueError(f"stations {missing} are not in the response "
+                         f"({response.stations.tolist()})")
+    return [where[s] for s in stations]
+
+
+def _excitation_label(response: ForcedResponse) -> str:
+    e = response.excitation
+    if e.order is not None:
+        return f"{e.name} ({e.order:g}x the speed)"
+    return f"{e.name} (fixed {e.frequency_hz:g} Hz)"
+
+
+def bode_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = None, ax=None,
+                 title: str | None = None):
+    """Amplitude (log) and phase of ``u`` (solid) and ``v`` (dashed) against spin speed.
+
+    Parameters
+    ----------
+    response : ForcedResponse
+    stations : sequence of int, optional
+        Stations drawn (default all of the response), one colour each.
+    ax : pair of Axes, optional
+        Amplitude and phase axes (a new two-panel figure when ``None``).
+
+    Returns
+    -------
+    numpy.ndarray of two Axes
+    """
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(2, 1, figsize=(8, 7), sharex=True,
+                               gridspec_kw={"height_ratios": [3, 2]})
+        fig.subplots_adjust(left=0.11, right=0.97, bottom=0.08, top=0.94, hspace=0.08)
+    amp, phase = ax
+    speed = response.speed_rad_s
+    for c, j in enumerate(_stations(response, stations)):
+        s = int(response.stations[j])
+        for k, (name, ls) in enumerate((("u", "-"), ("v", "--"))):
+            x = response.amplitude[:, j, k]
+            with np.errstate(divide="ignore"):
+                amp.plot(speed, np.where(np.abs(x) > 0, np.abs(x), np.nan), ls=ls,
+                         color=f"C{c % 10}", lw=1.4, label=f"station {s}: {name}")
+            moving = np.abs(x) > 0
+            angle = np.full(speed.shape, np.nan)
+            angle[moving] = np.degrees(np.unwrap(np.angle(x[moving])))
+            phase.plot(speed, angle, ls=ls, color=f"C{c % 10}", lw=1.0)
+    amp.set_yscale("log")
+    low, high = phase.get_ylim()
+    phase.set_yticks(np.arange(90 * np.floor(low / 90), 90 * np.ceil(high / 90) + 1, 90))
+    _finish(amp, xlabel="", ylabel="amplitude |U|, |V| [m]",
+            title=title or f"Bode diagram: {_excitation_label(response)}", ncol=2,
+            which="both")
+    phase.set_xlim(speed[0], speed[-1])
+    phase.set_xlabel("spin speed $\\Omega$ [rad/s]")
+    phase.set_ylabel("phase angle(U), angle(V), unwrapped [deg]")
+    phase.grid(alpha=0.3)
+    return np.array([amp, phase])
+
+
+def polar_diagram(response: ForcedResponse, *, station: int | None = None, ax=None,
+                  labels: int = 8, title: str | None = None):
+    """Polar (Nyquist) plot: the complex amplitudes ``U`` and ``V`` of one station over speed.
+
+    ``Re`` against ``Im`` [m], ``U`` solid, ``V`` dashed, about ``labels`` speeds annotated
+    [rad/s] along ``U``; the station defaults to the one with the largest orbit.
+    """
+    ax = _axes(ax)
+    if station is None:
+        j = int(np.unravel_index(np.argmax(response.major_semi_axis_m),
+                                 response.major_semi_axis_m.shape)[1])
+    else:
+        j = _stations(response, [station])[0]
+    speed = response.speed_rad_s
+    for k, (name, ls) in enumerate((("U", "-"), ("V", "--"))):
+        x = response.amplitude[:, j, k]
+        ax.plot(x.real, x.imag, ls=ls, color=f"C{k}", lw=1.4, marker=".", ms=3,
+                label=f"{name} (station {int(response.stations[j])})")
+    u = response.amplitude[:, j, 0]
+    arc = np.r_[0.0, np.cumsum(np.abs(np.diff(u)))]  # labels spread along the curve
+    if arc[-1] > 0:
+        picks = np.unique(np.searchsorted(arc, np.linspace(0.0, arc[-1], max(labels, 2))))
+        for i in np.minimum(picks, speed.size - 1):
+            ax.annotate(f"{speed[i]:g}", (u[i].real, u[i].imag), fontsize=7, alpha=0.8,
+                        xytext=(3, 3), textcoords="offset points")
+    ax.plot([0.0], [0.0], "k+", ms=8)
+    ax.set_aspect("equal", adjustable="datalim")
+    return _finish(ax, xlabel="real part [m]", ylabel="imaginary part [m]",
+                   title=title or f"polar plot: {_excitation_label(response)}; labels: "
+                   "spin speed [rad/s]")
+
+
+def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = None, ax=None,
+                  title: str | None = None):
+    """Orbits ``(Re(U e^{iwt}), Re(V e^{iwt}))`` of the stations at each speed of ``response``.
+
+    One colour per station, one line style per speed; a dot marks ``t = 0`` and an arrow the
+    sense of the whirl.
+    """
+    ax = _axes(ax)
+    theta = np.linspace(0.0, 2.0 * np.pi, 181)
+    styles = ("-", "--", ":", "-.")
+    for k, speed in enumerate(response.speed_rad_s):
+        for c, j in enumerate(_stations(response, stations)):
+            u, v = response.amplitude[k, j, 0], response.amplitude[k, j, 1]
+            x, y = (u * np.exp(1j * theta)).real, (v * np.exp(1j * theta)).real
+            color = f"C{c % 10}"
+            ax.plot(x, y, ls=styles[k % len(styles)], color=color, lw=1.4,
+                    label=f"station {int(response.stations[j])} at {speed:g} rad/s "
+                    f"({response.whirl[k, j]})")
+            ax.plot(x[0], y[0], "o", color=color, ms=4)
+            ax.annotate("", xy=(x[12], y[12]), xytext=(x[6], y[6]),
+                        arrowprops={"arrowstyle": "->", "color": color, "lw": 1.2})
+    ax.plot([0.0], [0.0], "k+", ms=8)
+    ax.set_aspect("equal", adjustable="datalim")
+    return _finish(ax, xlabel="X displacement u [m]", ylabel="Y displacement v [m]",
+                   title=title or f"orbits: {_excitation_label(response)}; dot: t = 0")
+
+
+def blade_amplitude_diagram(response: ForcedResponse, *, resonances: Sequence[Resonance] = (),
+                            operating_range_rad_s: tuple[float, float] | None = None, ax=None,
+                            title: str | None = None):
+    """Blade amplitude bounds of every flexible disk against spin speed (log).
+
+    Tip solid, largest point dashed, one colour per disk; the crossings of the response's
+    order (``resonances``, or rows of the crossing table) as thin vertical lines, the
+    operating range shaded.
+    """
+    ax = _axes(ax)
+    speed = response.speed_rad_s
+    if operating_range_rad_s is not None:
+        ax.axvspan(*operating_range_rad_s, color="C1", alpha=0.08, lw=0,
+                   label="operating range")
+    for c, blade in enumerate(response.blades):
+        color = f"C{c % 10}"
+        label = f"disk {blade.index} (station {blade.station}, {blade.n_blades} blades)"
+        for values, ls, what in ((blade.tip_amplitude_m, "-", "tip"),
+                                 (blade.max_amplitude_m, "--", "largest point")):
+            ax.plot(speed, np.where(values > 0, values, np.nan), ls=ls, color=color, lw=1.4,
+                    label=f"{label}: {what}")
+    order = response.excitation.order
+    marked = sorted({c.speed_rad_s for c in resonances if order is not None
+                     and c.order == order and speed[0] <= c.speed_rad_s <= speed[-1]})
+    for i, x in enumerate(marked):
+        ax.axvline(x, color="0.5", lw=0.7, ls=":",
+                   label="Campbell crossings of this order" if i == 0 else None)
+    ax.set_yscale("log")
+    ax.set_xlim(speed[0], speed[-1])
+    _finish(ax, xlabel="spin speed $\\Omega$ [rad/s]",
+            ylabel="blade displacement amplitude (peak bound, disk frame) [m]",
+            title=title or f"blade amplitudes: {_excitation_label(response)}", which="both")
+    ax.legend(fontsize=7, loc="lower right")
+    return ax
+
+
+def crossing_diagram(crossings: Sequence[CrossingPeak], *, ax=None, title: str | None = None):
+    """The crossing table as bars: each crossing's peak largest-point amplitude per disk.
+
+    One bar per crossing and disk (log scale), labelled with mode, order, speed and the
+    excitation's unit; hatched where the crossing is not resonant (the value is the flank
+    of a neighbouring resonance).
+    """
+    ax = _axes(ax)
+    disks = sorted({d.index for c in crossings for d in c.disks})
+    width = 0.8 / max(len(disks), 1)
+    for i, c in enumerate(crossings):
+        for d in c.disks:
+            k = disks.index(d.index)
+            ax.barh(i + (k - 0.5 * (len(disks) - 1)) * width, d.max_amplitude, height=width,
+                    color=f"C{k % 10}", hatch=None if d.resonant else "//",
+                    edgecolor="k" if not d.resonant else None, lw=0.3)
+    for k, index in enumerate(disks):
+        ax.barh([np.nan], [np.nan], color=f"C{k % 10}", label=f"disk {index}")
+    ax.barh([np.nan], [np.nan], color="w", hatch="//", edgecolor="k",
+            label="not resonant (flank)")
+    ax.set_yticks(range(len(crossings)),
+                  [f"mode {c.mode}, {c.order}x, {c.speed_rad_s:.0f} rad/s, {c.whirl[:3]}. "
+                   f"[m per {c.unit}]" for c in crossings], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.figure.subplots_adjust(left=0.36)
+    _finish(ax, xlabel="peak blade amplitude (largest point) per unit excitation [m per unit]",
+            ylabel="", title=title or "Campbell crossings: peak blade amplitude", which="both")
+    ax.legend(fontsize=7, loc="lower right")
+    return ax
+
+
+def frf_diagram(frf: FrequencyResponse, *, ax=None, title: str | None = None):
+    """Receptance magnitudes ``|u| / F`` (solid) and ``|v| / F`` (dashed) against frequency.
+
+    One colour per output station, one line width per spin speed (log ordinate).
+    """
+    ax = _axes(ax)
+    for p, speed in enumerate(frf.speed_rad_s):
+        for j, s in enumerate(frf.stations):
+            for k, (name, ls) in enumerate((("u", "-"), ("v", "--"))):
+                h = np.abs(frf.receptance[p, :, j, k])
+                ax.plot(frf.frequency_hz, np.where(h > 0, h, np.nan), ls=ls,
+                        color=f"C{j % 10}", lw=0.8 + 0.8 * p, alpha=0.9,
+                        label=f"{name}_{int(s)} at {speed:g} rad/s")
+    ax.set_yscale("log")
+    ax.set_xlim(frf.frequency_hz[0], frf.frequency_hz[-1])
+    return _finish(ax, xlabel="excitation frequency [Hz]",
+                   ylabel=f"receptance [m/{frf.input_unit}]",
+                   title=title or f"frequency response: unit {frf.input_coordinate} load at "
+                   f"station {frf.input_station}", ncol=2, which="both")
+
+
+def _slug(name: str) -> str:
+    return "".join(ch if ch.isalnum() else "_" for ch in name.lower()).strip("_")
+
+
+def response_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
+    """The forced-response figures of an analysis as ``(file name, axes)``.
+
+    Per excitation a Bode diagram, the orbits and the blade amplitudes, and for the
+    unbalance a polar plot (``response_<excitation>_<kind>.png``); the crossing table
+    (``crossings.png``); the frequency responses (``frf.png``).
+    """
+    response = result.response
+    for r, orbits in zip(response.responses, response.orbits, strict=True):
+        slug = _slug(r.excitation.name)
+        yield f"response_{slug}_bode.png", bode_diagram(r)[0]
+        if r.excitation.is_unbalance:  # one critical at a time: the rotordynamic polar plot
+            yield f"response_{slug}_polar.png", polar_diagram(r)
+        yield f"response_{slug}_orbits.png", orbit_diagram(orbits)
+        if r.blades:
+            yield f"response_{slug}_blades.png", blade_amplitude_diagram(
+                r, resonances=result.resonances,
+                operating_range_rad_s=result.spec.analysis.operating_range_rad_s)
+    if response.crossings:
+        yield "crossings.png", crossing_diagram(response.crossings)
+    if response.frf is not None:
+        yield "frf.png", frf_diagram(response.frf)
+
+
 def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     """Every figure of the main job as ``(file name, axes)``, drawn one at a time."""
     an = result.spec.analysis
@@ -380,6 +625,8 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
         for i, speed in enumerate(result.interference.speeds_rad_s):
             yield f"interference_{float(speed):g}rad_s.png", interference_diagram(
                 result.interference, speed_index=i, engine_orders=an.engine_orders)
+    if result.response is not None:
+        yield from response_figures(result)
 
 
 def save_main_job_figures(result: AnalysisResult, out_dir) -> list[Path]:

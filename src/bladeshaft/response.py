@@ -67,7 +67,7 @@ from .assembly import coefficients
 from .disk import HUB_DOFS, BladedDisk, coordinate_names
 from .errors import ModelError, SolverError
 from .limits import check_sweep
-from .model import MountedDisk, Rotor, disk_coordinate_names
+from .model import Rotor, disk_coordinate_names
 from .solve import single_threaded_blas
 from .symmetry import sector_permutation
 
@@ -1198,8 +1198,3 @@ def _crossing_row(engine: _Engine, r, excitation: Excitation, samples) -> Crossi
                         frequency_hz=float(r.frequency_hz), whirl=str(r.whirl),
                         excitation=excitation.name, unit=excitation.unit, disks=tuple(disks))
 
-
-def flexible_stations(rotor: Rotor) -> tuple[int, ...]:
-    """Stations of the rotor's bladed disks (with modes), in the order of ``Rotor.disks``."""
-    return tuple(d.station for d in rotor.disks if isinstance(d, MountedDisk)
-                 and d.disk.n_modes) if not rotor.is_single_station else (0,)

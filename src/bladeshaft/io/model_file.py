@@ -78,6 +78,43 @@ by ``[[disk]]`` tables and adds ``[[bearing]]`` tables::
     [analysis]                  # as above, and
     n_modes = 20                # optional: report the lowest n at each speed (default all)
 
+Forced response (any flexible-shaft rotor; :mod:`bladeshaft.response`)::
+
+    [[unbalance]]               # optional, one table per unbalance (they act together)
+    station = 2                 # omit for the single-station kinds (the hub)
+    magnitude_kg_m = 1e-3       # m e (kg m)
+    phase_rad = 0.0             # optional: its angle in the rotor at t = 0, from X to Y
+
+    [[harmonic_load]]           # optional: a force / moment fixed in space at a station
+    station = 3                 # omit for the single-station kinds (the hub)
+    direction = "x"             # "x" | "y": force along, moment about that axis
+    force_n = 100.0             # optional (N), default 0
+    moment_n_m = 0.0            # optional (N m), default 0
+    phase_rad = 0.0             # optional
+    order = 2                   # at order x the speed, or frequency_hz = 150.0 (fixed);
+                                # loads of one order (one frequency) act together
+
+    [response]                  # optional with an excitation (defaults below)
+    speeds_rad_s = {start = 0.0, stop = 800.0, num = 81}   # default analysis.speeds_rad_s
+    stations = [2, 4]           # stations reported (default every station; the hub)
+    orbit_speeds_rad_s = [320.0]  # optional: orbits drawn at these speeds
+    reference_station = 8       # optional: the unit force of crossing-table orders that
+                                # have no excitation (default the first bladed disk's)
+    truncation = 20             # optional: modal superposition of 20 complex modes
+                                # instead of the direct solve (default: direct)
+
+    [frf]                       # optional: frequency response functions between stations
+    speeds_rad_s = [0.0, 400.0]
+    frequencies_hz = {start = 1.0, stop = 200.0, num = 400}
+    input_station = 8           # omit for the single-station kinds (the hub)
+    input = "u"                 # "u", "v" (unit force), "phi_x", "phi_y" (unit moment)
+    stations = [3, 8]           # output stations (default the [response] stations)
+
+    [shaft.rayleigh_damping]    # optional, any flexible shaft: C = alpha M_s + beta K_s
+    alpha_1_s = 0.0             # 1/s
+    beta_s = 2e-5               # s
+    frame = "rotating"          # "rotating" (internal damping, default) | "stationary"
+
 On a whole rotor ``[stiffness_sweep]``, ``[convergence]`` and ``[interference]`` are refused
 (they study one disk on the single-station support); the main job adds the critical speeds,
 the undamped critical speed map and the shaft-line shapes, and its uncoupled curves are
@@ -98,36 +135,56 @@ from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..errors import ModelError
 from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
 from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
-from ..shaft import COEFFICIENTS, BeamShaft, Bearing, MatrixShaft, RigidDisk, load_shaft_npz
+from ..response import RESPONSE_DOFS, Excitation, HarmonicLoad, Unbalance
+from ..shaft import (
+    COEFFICIENTS,
+    SHAFT_DAMPING_FRAMES,
+    BeamShaft,
+    Bearing,
+    MatrixShaft,
+    RayleighDamping,
+    RigidDisk,
+    load_shaft_npz,
+)
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
-__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec", "ModelFile",
-           "load_model"]
+__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec", "ResponseSpec",
+           "FrfSpec", "ModelFile", "load_model"]
 
 _SECTIONS = {
     "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance", "import"},
     "shaft": {"kind", "EI", "length", "stiffness", "damping", "mass_kg",
               "diametral_inertia_kg_m2", "polar_inertia_kg_m2", "file", "positions_m",
               "outer_diameter_m", "inner_diameter_m", "youngs_modulus_pa", "shear_modulus_pa",
-              "density_kg_m3", "shear"},
+              "density_kg_m3", "shear", "rayleigh_damping"},
     "bearing": {"station", *COEFFICIENTS, "speeds_rad_s", "clamped"},
     "analysis": {"speeds_rad_s", "frame", "coriolis", "centrifugal_stiffening",
                  "stiffening_source", "engine_orders", "operating_range_rad_s", "n_modes"},
     "stiffness_sweep": {"speeds_rad_s", "scale", "n_modes", "coriolis"},
     "convergence": {"speed_rad_s", "strips"},
     "interference": {"speeds_rad_s", "n_modes"},
+    "unbalance": {"station", "magnitude_kg_m", "phase_rad"},
+    "harmonic_load": {"station", "direction", "force_n", "moment_n_m", "phase_rad", "order",
+                      "frequency_hz"},
+    "response": {"speeds_rad_s", "stations", "orbit_speeds_rad_s", "reference_station",
+                 "truncation"},
+    "frf": {"speeds_rad_s", "frequencies_hz", "input_station", "input", "stations"},
 }
+_ARRAY_SECTIONS = ("disk", "bearing", "unbalance", "harmonic_load")  # [[...]] tables
+_RAYLEIGH_KEYS = {"alpha_1_s", "beta_s", "frame"}
 _REQUIRED_SECTIONS = ("shaft", "analysis")  # and [disk] for the single-station kinds
 STATION_SHAFT_KINDS = ("beam", "matrices")
 """``shaft.kind`` of a whole rotor (a shaft of stations, with [[bearing]] and [[disk]])."""
 _BEAM_KEYS = {"kind", "positions_m", "outer_diameter_m", "inner_diameter_m",
-              "youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3", "shear"}
+              "youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3", "shear",
+              "rayleigh_damping"}
 _RIGID_DISK_KEYS = {"station", "mass", "polar_inertia", "diametral_inertia"}
 _SINGLE_DISK_ONLY = ("stiffness_sweep", "convergence", "interference")
 _SHAFT_INERTIA = ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2")
-_SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", *_SHAFT_INERTIA},
-               "matrix": {"kind", "stiffness", "damping", *_SHAFT_INERTIA},
+_SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", "rayleigh_damping",
+                              *_SHAFT_INERTIA},
+               "matrix": {"kind", "stiffness", "damping", "rayleigh_damping", *_SHAFT_INERTIA},
                "rigid": {"kind"}}
 
 
@@ -179,8 +236,49 @@ class InterferenceSpec:
 
 
 @dataclass(frozen=True, eq=False)
+class ResponseSpec:
+    """The ``[response]`` section: where and over which speeds the forced response goes.
+
+    Attributes
+    ----------
+    speeds_rad_s : (K,) array
+    stations : tuple of int
+    orbit_speeds_rad_s : tuple of float
+        Where orbits are drawn (default: the speed of the largest orbit).
+    reference_station : int or None
+        The unit force of crossing-table orders without an excitation acts here.
+    truncation : int or None
+        Modal superposition of that many complex modes instead of the direct solve.
+    """
+
+    speeds_rad_s: np.ndarray
+    stations: tuple[int, ...]
+    orbit_speeds_rad_s: tuple[float, ...] = ()
+    reference_station: int | None = None
+    truncation: int | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class FrfSpec:
+    """The ``[frf]`` section: receptances per unit load at one station."""
+
+    speeds_rad_s: np.ndarray
+    frequencies_hz: np.ndarray
+    input_station: int | None
+    input_coordinate: str
+    stations: tuple[int, ...]
+
+
+@dataclass(frozen=True, eq=False)
 class ModelFile:
-    """A loaded model file: the rotor and what to compute."""
+    """A loaded model file: the rotor and what to compute.
+
+    ``excitations`` holds the ``[[unbalance]]`` tables as one :class:`~bladeshaft.response.
+    Excitation` (first), then the ``[[harmonic_load]]`` tables grouped by order or
+    frequency; ``response`` is set whenever there is an excitation. ``disk_fe_params`` has
+    one entry per disk of the rotor (``Rotor.disks``; the single-station disk): its FE
+    parameters, or ``None`` for a disk read from a file or a rigid one.
+    """
 
     path: Path
     rotor: Rotor
@@ -189,6 +287,10 @@ class ModelFile:
     convergence: ConvergenceSpec | None = None
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
+    excitations: tuple[Excitation, ...] = ()
+    response: ResponseSpec | None = None
+    frf: FrfSpec | None = None
+    disk_fe_params: tuple[object | None, ...] = ()
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -408,10 +510,10 @@ def _station_shaft(table: dict, base_dir: Path) -> BeamShaft | MatrixShaft:
     """``[shaft]`` of a whole rotor: beam elements between stations, or matrices."""
     kind = table["kind"]
     if kind == "matrices":
-        wrong = sorted(set(table) - {"kind", "file"})
+        wrong = sorted(set(table) - {"kind", "file", "rayleigh_damping"})
         if wrong:
             raise ModelError(f"shaft key(s) {wrong} do not apply to kind = 'matrices'; "
-                             "allowed: ['file', 'kind']")
+                             "allowed: ['file', 'kind', 'rayleigh_damping']")
         if not isinstance(table.get("file"), str):
             raise ModelError("shaft.file must name the shaft .npz file (relative to the TOML "
                              "file) for kind = 'matrices'")
@@ -425,6 +527,22 @@ def _station_shaft(table: dict, base_dir: Path) -> BeamShaft | MatrixShaft:
                           "shear_modulus_pa", "density_kg_m3")}
     return BeamShaft(**values, inner_diameter_m=table.get("inner_diameter_m", 0.0),
                      shear=as_bool(table.get("shear", True), name="shaft.shear"))
+
+
+def _rayleigh(table: dict) -> RayleighDamping | None:
+    """``[shaft.rayleigh_damping]``: ``alpha M_s + beta K_s``, rotating or stationary."""
+    if "rayleigh_damping" not in table:
+        return None
+    value = table["rayleigh_damping"]
+    if not isinstance(value, dict):
+        raise ModelError("shaft.rayleigh_damping must be a table {alpha_1_s, beta_s, frame}")
+    unknown = sorted(set(value) - _RAYLEIGH_KEYS)
+    if unknown:
+        raise ModelError(f"unknown key(s) {unknown} in [shaft.rayleigh_damping]; allowed: "
+                         f"{sorted(_RAYLEIGH_KEYS)}")
+    frame = as_choice(value.get("frame", "rotating"), name="shaft.rayleigh_damping.frame",
+                      choices=SHAFT_DAMPING_FRAMES)
+    return RayleighDamping(value.get("alpha_1_s", 0.0), value.get("beta_s", 0.0), frame)
 
 
 def _array_of_tables(value, section: str) -> list[dict]:
@@ -502,7 +620,7 @@ def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path
     tables = _array_of_tables(tables, "disk")
     kinds = [_station_disk_table(t, f"[[disk]] #{i + 1}", n_stations)
              for i, t in enumerate(tables)]
-    disks = []
+    disks, params = [], []
     for i, (table, (station, kind)) in enumerate(zip(tables, kinds, strict=True)):
         label = f"[[disk]] #{i + 1}"
         try:
@@ -512,21 +630,183 @@ def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path
                                        *(as_float(table.get(k, 0.0), name=f"{label}.{k}",
                                                   nonnegative=True)
                                          for k in ("polar_inertia", "diametral_inertia"))))
+                params.append(None)
                 continue
             rest = {k: v for k, v in table.items() if k != "station"}
-            disk, _ = _disk(rest, base_dir, log, cache_dir)
+            disk, fe_params = _disk(rest, base_dir, log, cache_dir)
             disks.append(MountedDisk(station, disk))
+            params.append(fe_params)
         except ModelError as exc:
             raise ModelError(f"{label}: {exc}") from None
-    return tuple(disks)
+    return tuple(disks), tuple(params)
 
 
-def _check_tables_cover(rotor: Rotor, analysis: Analysis) -> None:
-    """Every tabulated bearing's table must hold the Campbell speeds (no extrapolation)."""
-    low, high = float(np.min(analysis.speeds_rad_s)), float(np.max(analysis.speeds_rad_s))
+# -- forced response: [[unbalance]], [[harmonic_load]], [response], [frf] ------------------
+def _excitation_station(table: dict, label: str, rotor: Rotor) -> int | None:
+    """The station of an unbalance or load: required on a whole rotor, absent otherwise."""
+    if rotor.is_single_station:
+        if "station" in table:
+            raise ModelError(f"{label}: omit station for the single-station kinds (the "
+                             "unbalance or load acts at the hub)")
+        return None
+    return _station(table, label, rotor.n_stations)
+
+
+def _unbalances(tables, rotor: Rotor) -> tuple[Unbalance, ...]:
+    """``[[unbalance]]``: ``m e`` and its angle at a station (the hub)."""
+    out = []
+    for i, table in enumerate(_array_of_tables(tables, "unbalance")):
+        label = f"[[unbalance]] #{i + 1}"
+        _check_keys(table, "unbalance")
+        station = _excitation_station(table, label, rotor)
+        try:
+            out.append(Unbalance(
+                as_float(_required(table, "magnitude_kg_m", label), name=f"{label}."
+                         "magnitude_kg_m", nonnegative=True),
+                as_float(table.get("phase_rad", 0.0), name=f"{label}.phase_rad"), station))
+        except ModelError as exc:
+            raise ModelError(f"{label}: {exc}") from None
+    return tuple(out)
+
+
+def _harmonic_loads(tables, rotor: Rotor) -> tuple[Excitation, ...]:
+    """``[[harmonic_load]]``, grouped: the loads of one order (or frequency) act together."""
+    groups: dict[tuple[str, float], list[HarmonicLoad]] = {}
+    for i, table in enumerate(_array_of_tables(tables, "harmonic_load")):
+        label = f"[[harmonic_load]] #{i + 1}"
+        _check_keys(table, "harmonic_load")
+        station = _excitation_station(table, label, rotor)
+        if ("order" in table) == ("frequency_hz" in table):
+            raise ModelError(f"{label}: give exactly one of order (times the speed) and "
+                             "frequency_hz (fixed)")
+        key = (("order", as_float(table["order"], name=f"{label}.order", positive=True))
+               if "order" in table else
+               ("frequency_hz", as_float(table["frequency_hz"], name=f"{label}.frequency_hz",
+                                         nonnegative=True)))
+        try:
+            load = HarmonicLoad(
+                as_choice(_required(table, "direction", label), name=f"{label}.direction",
+                          choices=("x", "y")),
+                force_n=as_float(table.get("force_n", 0.0), name=f"{label}.force_n"),
+                moment_n_m=as_float(table.get("moment_n_m", 0.0), name=f"{label}.moment_n_m"),
+                phase_rad=as_float(table.get("phase_rad", 0.0), name=f"{label}.phase_rad"),
+                station=station)
+        except ModelError as exc:
+            raise ModelError(f"{label}: {exc}") from None
+        if load.force_n == 0.0 and load.moment_n_m == 0.0:
+            raise ModelError(f"{label}: give a nonzero force_n (N) or moment_n_m (N m)")
+        groups.setdefault(key, []).append(load)
+    return tuple(Excitation.harmonic(loads, **{kind: value}) for (kind, value), loads
+                 in groups.items())
+
+
+def _station_list(value, name: str, rotor: Rotor) -> tuple[int, ...]:
+    if rotor.is_single_station:
+        return _int_list(value, name, minimum=0, maximum=0)
+    out = _int_list(value, name, minimum=0, maximum=rotor.n_stations - 1)
+    if not out:
+        raise ModelError(f"{name} must list at least one station")
+    return out
+
+
+def _response(table: dict, rotor: Rotor, analysis: Analysis) -> ResponseSpec:
+    """``[response]``: speeds, stations, orbits, the crossing table's reference load."""
+    reference = None
+    if "reference_station" in table:
+        if rotor.is_single_station:
+            raise ModelError("response.reference_station: omit it for the single-station "
+                             "kinds (the reference load acts at the hub)")
+        reference = as_int(table["reference_station"], name="response.reference_station",
+                           minimum=0, maximum=rotor.n_stations - 1)
+    speeds = analysis.speeds_rad_s
+    if "speeds_rad_s" in table:
+        speeds = _values(table["speeds_rad_s"], "response.speeds_rad_s", log=False)
+    orbits = ()
+    if "orbit_speeds_rad_s" in table:
+        orbits = tuple(float(v) for v in _values(table["orbit_speeds_rad_s"],
+                                                 "response.orbit_speeds_rad_s", log=False))
+    for name, values in (("response.speeds_rad_s", speeds),
+                         ("response.orbit_speeds_rad_s", np.array(orbits))):
+        if np.any(values < 0):
+            raise ModelError(f"{name} must be >= 0")
+    return ResponseSpec(
+        speeds_rad_s=speeds,
+        stations=(_station_list(table["stations"], "response.stations", rotor)
+                  if "stations" in table else tuple(range(rotor.n_stations))),
+        orbit_speeds_rad_s=orbits, reference_station=reference,
+        truncation=(None if "truncation" not in table else
+                    as_int(table["truncation"], name="response.truncation", minimum=1,
+                           maximum=rotor.n_dof)),
+    )
+
+
+def _frf(table: dict, rotor: Rotor, response: ResponseSpec | None) -> FrfSpec:
+    """``[frf]``: receptances per unit load at one station, at fixed speeds."""
+    if rotor.is_single_station:
+        if "input_station" in table:
+            raise ModelError("frf.input_station: omit it for the single-station kinds (the "
+                             "unit load acts at the hub)")
+        station = None
+    else:
+        if "input_station" not in table:
+            raise ModelError("frf.input_station is required (a 0-based station index)")
+        station = as_int(table["input_station"], name="frf.input_station", minimum=0,
+                         maximum=rotor.n_stations - 1)
+    speeds = _values(_required(table, "speeds_rad_s", "frf"), "frf.speeds_rad_s", log=False)
+    freqs = _values(_required(table, "frequencies_hz", "frf"), "frf.frequencies_hz", log=False)
+    for name, values in (("frf.speeds_rad_s", speeds), ("frf.frequencies_hz", freqs)):
+        if np.any(values < 0):
+            raise ModelError(f"{name} must be >= 0")
+    if speeds.size * freqs.size > MAX_SWEEP_POINTS:
+        raise ModelError(f"[frf] asks for {speeds.size} x {freqs.size} solves; at most "
+                         f"{MAX_SWEEP_POINTS} (bladeshaft.limits.MAX_SWEEP_POINTS)")
+    default = response.stations if response is not None else tuple(range(rotor.n_stations))
+    return FrfSpec(
+        speeds_rad_s=speeds, frequencies_hz=freqs, input_station=station,
+        input_coordinate=as_choice(table.get("input", "u"), name="frf.input",
+                                   choices=RESPONSE_DOFS),
+        stations=(_station_list(table["stations"], "frf.stations", rotor)
+                  if "stations" in table else default))
+
+
+def _forced_response(doc: dict, rotor: Rotor, analysis: Analysis):
+    """The excitations, ``[response]`` and ``[frf]`` of a model file (checked together)."""
+    excitations = ()
+    if "unbalance" in doc:
+        unbalances = _unbalances(doc["unbalance"], rotor)
+        if unbalances:
+            excitations += (Excitation.unbalance(unbalances),)
+    if "harmonic_load" in doc:
+        excitations += _harmonic_loads(doc["harmonic_load"], rotor)
+    wanted = excitations or "response" in doc or "frf" in doc
+    if wanted and (analysis.frame != "fixed" or (rotor.is_single_station
+                                                 and rotor.shaft.is_rigid)):
+        raise ModelError("a forced response needs a flexible shaft (the hub of a rigid shaft "
+                         "is clamped: a load there moves nothing)")
+    if "response" in doc and not excitations:
+        raise ModelError("[response] needs an excitation: [[unbalance]] or [[harmonic_load]] "
+                         "tables")
+    response = None
+    if excitations:
+        response = _response(doc.get("response", {}), rotor, analysis)
+        for e in excitations:
+            for station in e.stations():
+                if station is not None and any(b.clamped and b.station == station
+                                               for b in rotor.bearings):
+                    raise ModelError(f"{e.name}: station {station} is clamped; a load there "
+                                     "is carried by the clamp")
+    frf = _frf(doc["frf"], rotor, response) if "frf" in doc else None
+    return excitations, response, frf
+
+
+def _check_tables_cover(rotor: Rotor, speeds: np.ndarray, name: str) -> None:
+    """Every tabulated bearing's table must hold ``speeds`` (no extrapolation)."""
+    if np.size(speeds) == 0:
+        return
+    low, high = float(np.min(speeds)), float(np.max(speeds))
     for b in rotor.bearings:
         if b.is_tabulated and not (b.speeds_rad_s[0] <= low and high <= b.speeds_rad_s[-1]):
-            raise ModelError(f"{b.label}: analysis.speeds_rad_s ({low:g} to {high:g} rad/s) "
+            raise ModelError(f"{b.label}: {name} ({low:g} to {high:g} rad/s) "
                              f"reach outside its table speeds_rad_s ({b.speeds_rad_s[0]:g} to "
                              f"{b.speeds_rad_s[-1]:g} rad/s); extend the table")
 
@@ -573,7 +853,7 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         if section not in doc:
             raise ModelError(f"{path}: missing section [{section}]")
     for section, table in doc.items():
-        if section not in ("disk", "bearing"):  # checked by the kind of item they describe
+        if section not in _ARRAY_SECTIONS:  # checked by the kind of item they describe
             _check_keys(table, section)  # every key, before any expensive step
 
     cache = None if cache_dir is None else Path(cache_dir)
@@ -586,9 +866,12 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
                              f"single-station support (shaft.kind {list(SHAFT_KINDS)}), not "
                              "to a whole rotor; run the disk alone in a model file of its own")
         shaft = _station_shaft(doc["shaft"], path.parent)
+        damping = _rayleigh(doc["shaft"])
         bearings = _bearings(doc.get("bearing", []), shaft.n_stations)
-        disks = _station_disks(doc.get("disk", []), shaft.n_stations, path.parent, log, cache)
-        rotor, fe_params = Rotor(shaft=shaft, bearings=bearings, disks=disks), None
+        disks, disk_params = _station_disks(doc.get("disk", []), shaft.n_stations, path.parent,
+                                            log, cache)
+        rotor = Rotor(shaft=shaft, bearings=bearings, disks=disks, shaft_damping=damping)
+        fe_params = None
     else:
         if "bearing" in doc:
             raise ModelError(f"{path}: [[bearing]] tables need a shaft of stations "
@@ -599,13 +882,23 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
             raise ModelError(f"{path}: [[disk]] tables (disks at stations) need a shaft of "
                              f"stations (shaft.kind {list(STATION_SHAFT_KINDS)}); the "
                              "single-station kinds carry one [disk] table")
+        shaft = _shaft(doc["shaft"])
+        damping = _rayleigh(doc["shaft"])
         disk, fe_params = _disk(doc["disk"], path.parent, log, cache)
-        rotor = Rotor(disk, _shaft(doc["shaft"]))
+        rotor = Rotor(disk, shaft, shaft_damping=damping)
+        disk_params = (fe_params,)
     analysis = _analysis(doc["analysis"], rotor)
     if analysis.n_modes is not None and analysis.n_modes > rotor.n_dof:
         raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
                          f"{analysis.n_modes}")
-    _check_tables_cover(rotor, analysis)
+    _check_tables_cover(rotor, analysis.speeds_rad_s, "analysis.speeds_rad_s")
+    excitations, response, frf = _forced_response(doc, rotor, analysis)
+    if response is not None:
+        _check_tables_cover(rotor, response.speeds_rad_s, "response.speeds_rad_s")
+        _check_tables_cover(rotor, np.array(response.orbit_speeds_rad_s),
+                            "response.orbit_speeds_rad_s")
+    if frf is not None:
+        _check_tables_cover(rotor, frf.speeds_rad_s, "frf.speeds_rad_s")
     return ModelFile(
         path=path, rotor=rotor, analysis=analysis,
         stiffness_sweep=(_stiffness_sweep(doc["stiffness_sweep"], rotor, analysis)
@@ -615,4 +908,8 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         interference=(_interference(doc["interference"], fe_params)
                       if "interference" in doc else None),
         fe_params=fe_params,
+        excitations=excitations,
+        response=response,
+        frf=frf,
+        disk_fe_params=disk_params,
     )

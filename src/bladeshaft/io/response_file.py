@@ -1,0 +1,254 @@
+"""``response.json``, ``response.nc`` and ``crossings.csv`` (a contract; keys may be added).
+
+Contract keys of ``response.json`` (the first excitation: the unbalance when there is one)::
+
+    speed_rad_s          [K] spin speeds
+    stations             [S] stations reported
+    u_amplitude_m        [K][S] |U|, likewise v_amplitude_m
+    u_phase_rad          [K][S] angle(U) (x = Re(X e^{i w t})), likewise v_phase_rad
+    major_semi_axis_m    [K][S] orbit semi-axes, with minor_semi_axis_m
+    blades               per flexible disk: tip_amplitude_m [K], max_amplitude_m [K], ...
+
+Extensions: ``excitation`` (which one the keys above hold), ``frequency_hz`` [K] (of the
+excitation), ``station_z_m``, ``phi_x_amplitude_rad`` ... (tilts), ``major_axis_angle_rad``,
+``whirl`` [K][S] (``forward`` / ``backward`` / ``linear``), ``bearing_forces`` (per bearing,
+force on the shaft), ``excitations`` (every excitation in the same layout, with ``kind``,
+``order`` or ``frequency_hz``, ``scale`` and ``unit``), ``orbits`` (the orbit speeds),
+``crossings`` (the crossing table, with its definition), ``frf`` (receptances), ``units``,
+``convention``, ``status``.
+
+``response.nc`` (netCDF-4, written by xarray with h5netcdf) holds the same arrays: the root
+group the first excitation (dims ``speed``, ``station``, ``bearing``), groups
+``excitation_<j>`` for each excitation, ``crossings`` (dims ``crossing``, ``disk``) and
+``frf`` (dims ``speed``, ``frequency``, ``station``); amplitudes and phases, every variable
+with its ``units``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..response import RESPONSE_DOFS, orbit_axes
+from .results import write_results
+
+if TYPE_CHECKING:
+    from ..analysis import AnalysisResult, ResponseResult
+    from ..response import CrossingPeak, ForcedResponse, FrequencyResponse
+
+__all__ = ["CONVENTION", "response_document", "write_crossing_table", "write_response",
+           "write_response_netcdf"]
+
+CONVENTION = ("x(t) = Re(X exp(i w t)) at the excitation frequency w; phase_rad = angle(X), "
+              "a lead; unbalance force (F_u, F_v) = m e Omega^2 exp(i phase) (1, -i); "
+              "X = (K + i w C(Omega) - w^2 M)^-1 F, the direct solve (ROSS's convention)")
+
+BLADE_DEFINITION = (
+    "elastic displacement relative to the hub frame, in the disk frame: the fixed-frame pair "
+    "amplitudes (Qc, Qs) split into A = (Qc + i Qs)/2 seen at w - Omega and B = (Qc - i Qs)/2 "
+    "at w + Omega; D+ = sum A (phic - i phis), D- = sum B (phic + i phis); amplitude = "
+    "a(D+) + a(D-), a(D) = sqrt((|D|^2 + |D.D|)/2), the bound of the peak over time, the same "
+    "on every blade; max_stress_pa the same bound of the von Mises stress (FE disks)")
+
+CROSSING_DEFINITION = (
+    "every crossing of an engine-order line by a reported mode in range_rad_s, with each "
+    "excitation of that order (an order without one: a unit force along X at the reference "
+    "station); per flexible disk the peak over the spin speed near the crossing of the blade "
+    "amplitude bound (tip, largest point, von Mises stress), per unit of the excitation's "
+    "scale (its largest magnitude, in unit)")
+
+
+def _floats(values) -> list:
+    return [None if not math.isfinite(float(v)) else float(v) for v in np.ravel(values)]
+
+
+def _table(values) -> list:
+    a = np.asarray(values, dtype=float)
+    return [_floats(row) for row in a]
+
+
+def _forced(r: ForcedResponse) -> dict:
+    """The per-speed layout of one excitation's response."""
+    doc = {"excitation": r.excitation.name, "speed_rad_s": _floats(r.speed_rad_s),
+           "frequency_hz": _floats(r.frequency_hz),
+           "stations": [int(s) for s in r.stations], "station_z_m": _floats(r.station_z_m)}
+    for j, dof in enumerate(RESPONSE_DOFS):
+        unit = "m" if j < 2 else "rad"
+        doc[f"{dof}_amplitude_{unit}"] = _table(np.abs(r.amplitude[:, :, j]))
+        doc[f"{dof}_phase_rad"] = _table(np.angle(r.amplitude[:, :, j]))
+    doc["major_semi_axis_m"] = _table(r.major_semi_axis_m)
+    doc["minor_semi_axis_m"] = _table(r.minor_semi_axis_m)
+    doc["major_axis_angle_rad"] = _table(r.major_axis_angle_rad)
+    doc["whirl"] = r.whirl.tolist()
+    bearings = []
+    for j, station in enumerate(r.bearing_stations):
+        f = r.bearing_force_n[:, j]
+        major = orbit_axes(f[:, 0], f[:, 1])[0]
+        bearings.append({"station": int(station),
+                         "fx_amplitude_n": _floats(np.abs(f[:, 0])),
+                         "fy_amplitude_n": _floats(np.abs(f[:, 1])),
+                         "fx_phase_rad": _floats(np.angle(f[:, 0])),
+                         "fy_phase_rad": _floats(np.angle(f[:, 1])),
+                         "major_semi_axis_n": _floats(major)})
+    doc["bearing_forces"] = bearings
+    doc["blades"] = [{
+        "disk": b.index, "station": b.station, "n_blades": b.n_blades,
+        "tip_point": b.tip_point, "tip_position_m": _floats(b.tip_position_m),
+        "tip_amplitude_m": _floats(b.tip_amplitude_m),
+        "forward_tip_amplitude_m": _floats(b.forward_tip_amplitude_m),
+        "backward_tip_amplitude_m": _floats(b.backward_tip_amplitude_m),
+        "max_amplitude_m": _floats(b.max_amplitude_m),
+        "max_point": [int(p) for p in b.max_point],
+        "disk_frame_frequency_hz": _table(b.disk_frame_frequency_hz),
+        "max_stress_pa": None if b.max_stress_pa is None else _floats(b.max_stress_pa),
+    } for b in r.blades]
+    return doc
+
+
+def _excitation(r: ForcedResponse) -> dict:
+    e = r.excitation
+    doc = {"name": e.name, "kind": "unbalance" if e.is_unbalance else "harmonic_load",
+           "order": e.order, "fixed_frequency_hz": e.frequency_hz, "scale": e.scale,
+           "unit": e.unit}
+    if e.is_unbalance:
+        doc["unbalances"] = [{"station": u.station, "magnitude_kg_m": u.magnitude_kg_m,
+                              "phase_rad": u.phase_rad} for u in e.unbalances]
+    else:
+        doc["loads"] = [{"station": x.station, "direction": x.direction, "force_n": x.force_n,
+                         "moment_n_m": x.moment_n_m, "phase_rad": x.phase_rad}
+                        for x in e.loads]
+    return doc
+
+
+def _crossing(c: CrossingPeak) -> dict:
+    return {"mode": c.mode, "order": c.order, "speed_rad_s": c.speed_rad_s,
+            "speed_rpm": c.speed_rad_s * 30.0 / math.pi, "frequency_hz": c.frequency_hz,
+            "whirl": c.whirl, "excitation": c.excitation, "unit": c.unit,
+            "disks": [{"disk": d.index, "station": d.station,
+                       "tip_amplitude_m_per_unit": d.tip_amplitude,
+                       "tip_speed_rad_s": d.tip_speed_rad_s,
+                       "max_amplitude_m_per_unit": d.max_amplitude,
+                       "max_speed_rad_s": d.max_speed_rad_s,
+                       "max_stress_pa_per_unit": d.max_stress,
+                       "stress_speed_rad_s": d.stress_speed_rad_s} for d in c.disks]}
+
+
+def _frf(f: FrequencyResponse) -> dict:
+    doc = {"speed_rad_s": _floats(f.speed_rad_s), "frequency_hz": _floats(f.frequency_hz),
+           "input_station": f.input_station, "input": f.input_coordinate,
+           "input_unit": f.input_unit, "stations": [int(s) for s in f.stations]}
+    for j, dof in enumerate(RESPONSE_DOFS[:2]):
+        h = f.receptance[:, :, :, j]
+        doc[f"{dof}_amplitude_m_per_{f.input_unit.replace(' ', '_')}"] = [
+            _table(np.abs(h[p])) for p in range(h.shape[0])]
+        doc[f"{dof}_phase_rad"] = [_table(np.angle(h[p])) for p in range(h.shape[0])]
+    return doc
+
+
+def response_document(response: ResponseResult) -> dict:
+    """The ``response.json`` document (module docstring)."""
+    doc = {}
+    if response.responses:
+        doc.update(_forced(response.responses[0]))
+        doc["excitations"] = [{**_excitation(r), **_forced(r)} for r in response.responses]
+        doc["orbits"] = [_forced(r) for r in response.orbits]
+        low, high = response.crossing_range_rad_s
+        doc["crossings"] = {"range_rad_s": [low, high], "definition": CROSSING_DEFINITION,
+                            "rows": [_crossing(c) for c in response.crossings]}
+        doc["blade_definition"] = BLADE_DEFINITION
+    if response.frf is not None:
+        doc["frf"] = _frf(response.frf)
+    doc["convention"] = CONVENTION
+    doc["units"] = {"speed_rad_s": "rad/s", "frequency_hz": "Hz", "amplitude_m": "m",
+                    "amplitude_rad": "rad", "phase_rad": "rad", "force_n": "N",
+                    "stress_pa": "Pa", "per_unit": "per unit of the excitation's scale "
+                    "(kg m, N or N m: its unit)"}
+    doc["status"] = "complete"
+    return doc
+
+
+def write_crossing_table(path: str | Path, response: ResponseResult) -> Path:
+    """The crossing table as CSV: one row per crossing and excitation, columns per disk."""
+    disks = sorted({d.index for c in response.crossings for d in c.disks})
+    head = ["mode", "engine_order", "speed_rad_s", "speed_rpm", "frequency_hz", "whirl",
+            "excitation", "unit"]
+    for i in disks:
+        head += [f"disk{i}_tip_m_per_unit", f"disk{i}_max_m_per_unit",
+                 f"disk{i}_max_stress_pa_per_unit", f"disk{i}_peak_speed_rad_s"]
+    lines = [",".join(head)]
+    fmt = lambda v: "" if v is None else f"{v:.6g}"  # noqa: E731
+    for c in response.crossings:
+        row = [str(c.mode), str(c.order), f"{c.speed_rad_s:.4f}",
+               f"{c.speed_rad_s * 30 / math.pi:.2f}", f"{c.frequency_hz:.4f}", c.whirl,
+               c.excitation, c.unit]
+        by_index = {d.index: d for d in c.disks}
+        for i in disks:
+            d = by_index.get(i)
+            row += ([fmt(d.tip_amplitude), fmt(d.max_amplitude), fmt(d.max_stress),
+                     f"{d.max_speed_rad_s:.4f}"] if d is not None else ["", "", "", ""])
+        lines.append(",".join(row))
+    path = Path(path)
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def _crossing_dataset(response: ResponseResult):
+    import xarray as xr
+
+    rows = response.crossings
+    disks = sorted({d.index for c in rows for d in c.disks})
+    shape = (len(rows), len(disks))
+    fields = {"tip_amplitude_per_unit": "m", "max_amplitude_per_unit": "m",
+              "max_stress_per_unit": "Pa", "max_speed": "rad/s"}
+    arrays = {k: np.full(shape, np.nan) for k in fields}
+    for i, c in enumerate(rows):
+        for d in c.disks:
+            j = disks.index(d.index)
+            arrays["tip_amplitude_per_unit"][i, j] = d.tip_amplitude
+            arrays["max_amplitude_per_unit"][i, j] = d.max_amplitude
+            arrays["max_speed"][i, j] = d.max_speed_rad_s
+            if d.max_stress is not None:
+                arrays["max_stress_per_unit"][i, j] = d.max_stress
+    data = {k: (("crossing", "disk"), arrays[k], {"units": u}) for k, u in fields.items()}
+    data.update(
+        mode=("crossing", np.array([c.mode for c in rows], dtype=int)),
+        order=("crossing", np.array([c.order for c in rows], dtype=int)),
+        speed=("crossing", np.array([c.speed_rad_s for c in rows], dtype=float),
+               {"units": "rad/s"}),
+        frequency=("crossing", np.array([c.frequency_hz for c in rows], dtype=float),
+                   {"units": "Hz"}),
+        whirl=("crossing", np.array([c.whirl for c in rows], dtype=object)),
+        excitation=("crossing", np.array([c.excitation for c in rows], dtype=object)),
+        unit=("crossing", np.array([c.unit for c in rows], dtype=object)))
+    return xr.Dataset(data, coords={"disk": ("disk", np.array(disks, dtype=int))},
+                      attrs={"definition": CROSSING_DEFINITION})
+
+
+def write_response_netcdf(path: str | Path, response: ResponseResult) -> Path:
+    """``response.nc`` (module docstring), netCDF-4 through xarray and h5netcdf."""
+    path = Path(path)
+    mode = "w"
+    for j, r in enumerate(response.responses):
+        for group in ([None] if j == 0 else []) + [f"excitation_{j}"]:
+            r.to_xarray().to_netcdf(path, mode=mode, group=group, engine="h5netcdf")
+            mode = "a"
+    if response.crossings:
+        _crossing_dataset(response).to_netcdf(path, mode=mode, group="crossings",
+                                              engine="h5netcdf")
+        mode = "a"
+    if response.frf is not None:
+        response.frf.to_xarray().to_netcdf(path, mode=mode, group="frf", engine="h5netcdf")
+    return path
+
+
+def write_response(out_dir: str | Path, result: AnalysisResult) -> None:
+    """``response.json``, ``response.nc`` and ``crossings.csv`` of an analysis."""
+    out = Path(out_dir)
+    response = result.response
+    write_results(out / "response.json", response_document(response))
+    write_response_netcdf(out / "response.nc", response)
+    if response.responses:
+        write_crossing_table(out / "crossings.csv", response)
