@@ -75,5 +75,5 @@ def sector_modal_stress(params: BladedDiskParams, nodes: np.ndarray, modes: np.n
     for j, member in enumerate(members):
         sigma = stress_field(basis, params.material, member[index])  # (3, 3, ne, nq)
         out[j] = np.stack([sigma[a, b].ravel() for a, b in VOIGT])
-    where = basis.global_coordinates().value.reshape(3, -1).T
+    where = np.asarray(basis.global_coordinates()).reshape(3, -1).T
     return out, np.ascontiguousarray(where)

@@ -133,7 +133,8 @@ def _crossing(c: CrossingPeak) -> dict:
                        "max_amplitude_m_per_unit": d.max_amplitude,
                        "max_speed_rad_s": d.max_speed_rad_s,
                        "max_stress_pa_per_unit": d.max_stress,
-                       "stress_speed_rad_s": d.stress_speed_rad_s} for d in c.disks]}
+                       "stress_speed_rad_s": d.stress_speed_rad_s,
+                       "resonant": d.resonant} for d in c.disks]}
 
 
 def _frf(f: FrequencyResponse) -> dict:
@@ -177,7 +178,8 @@ def write_crossing_table(path: str | Path, response: ResponseResult) -> Path:
             "excitation", "unit"]
     for i in disks:
         head += [f"disk{i}_tip_m_per_unit", f"disk{i}_max_m_per_unit",
-                 f"disk{i}_max_stress_pa_per_unit", f"disk{i}_peak_speed_rad_s"]
+                 f"disk{i}_max_stress_pa_per_unit", f"disk{i}_peak_speed_rad_s",
+                 f"disk{i}_resonant"]
     lines = [",".join(head)]
     fmt = lambda v: "" if v is None else f"{v:.6g}"  # noqa: E731
     for c in response.crossings:
@@ -188,7 +190,8 @@ def write_crossing_table(path: str | Path, response: ResponseResult) -> Path:
         for i in disks:
             d = by_index.get(i)
             row += ([fmt(d.tip_amplitude), fmt(d.max_amplitude), fmt(d.max_stress),
-                     f"{d.max_speed_rad_s:.4f}"] if d is not None else ["", "", "", ""])
+                     f"{d.max_speed_rad_s:.4f}", str(d.resonant)] if d is not None
+                    else [""] * 5)
         lines.append(",".join(row))
     path = Path(path)
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
@@ -204,15 +207,19 @@ def _crossing_dataset(response: ResponseResult):
     fields = {"tip_amplitude_per_unit": "m", "max_amplitude_per_unit": "m",
               "max_stress_per_unit": "Pa", "max_speed": "rad/s"}
     arrays = {k: np.full(shape, np.nan) for k in fields}
+    resonant = np.zeros(shape, dtype=np.int8)
     for i, c in enumerate(rows):
         for d in c.disks:
             j = disks.index(d.index)
             arrays["tip_amplitude_per_unit"][i, j] = d.tip_amplitude
             arrays["max_amplitude_per_unit"][i, j] = d.max_amplitude
             arrays["max_speed"][i, j] = d.max_speed_rad_s
+            resonant[i, j] = d.resonant
             if d.max_stress is not None:
                 arrays["max_stress_per_unit"][i, j] = d.max_stress
     data = {k: (("crossing", "disk"), arrays[k], {"units": u}) for k, u in fields.items()}
+    data["resonant"] = (("crossing", "disk"), resonant,
+                        {"description": "1: the peak lies inside the bracket"})
     data.update(
         mode=("crossing", np.array([c.mode for c in rows], dtype=int)),
         order=("crossing", np.array([c.order for c in rows], dtype=int)),
