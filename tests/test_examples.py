@@ -137,6 +137,34 @@ def test_two_stage_main_job(two_stage):
     assert doc["critical_speed_map"]["forward_rad_s"]
 
 
+def test_two_stage_forced_response(two_stage):
+    """The README's forced response of the two-stage example: the unbalance peak at the
+    forward fan critical, the fan's blades, the crossing table of the operating range."""
+    _, out, _ = two_stage
+    doc = json.loads((out / "response.json").read_text())
+    assert doc["stations"] == [3, 6, 8] and np.shape(doc["u_amplitude_m"]) == (121, 3)
+    orbit = np.array(doc["major_semi_axis_m"])
+    k, s = np.unravel_index(np.argmax(orbit), orbit.shape)
+    assert doc["speed_rad_s"][k] == 320.0 and doc["stations"][s] == 8
+    assert orbit.max() == pytest.approx(9.34e-5, rel=1e-3)  # README: 93 um at the fan
+    fan, compressor = doc["blades"]
+    assert (fan["disk"], compressor["disk"]) == (0, 1)
+    assert max(fan["tip_amplitude_m"]) == pytest.approx(5.50e-5, rel=1e-3)
+    assert max(fan["max_stress_pa"]) > 0 and max(compressor["max_stress_pa"]) > 0
+    rows = doc["crossings"]["rows"]
+    assert doc["crossings"]["range_rad_s"] == [300.0, 500.0]
+    assert [(r["mode"], r["order"]) for r in rows] == [(2, 1), (5, 2), (7, 4), (4, 1), (9, 4),
+                                                       (6, 3), (8, 4), (7, 3), (12, 4)]
+    first = rows[0]["disks"][0]
+    assert first["tip_amplitude_m_per_unit"] == pytest.approx(0.0344, rel=2e-3)
+    assert not rows[3]["disks"][0]["resonant"]  # the backward 1x crossing: not excited
+    assert all(r["disks"][0]["resonant"] for i, r in enumerate(rows) if i != 3)
+    for name in ("response_unbalance_bode.png", "response_unbalance_polar.png",
+                 "response_order_2_blades.png", "crossings.png", "response.nc",
+                 "crossings.csv"):
+        assert (out / name).exists(), name
+
+
 def test_two_stage_fan_critical_speeds_against_a_rigid_overhung_fan(two_stage):
     """Estimate: the fan as a rigid body on the static stiffness of the massless shaft and
     its (undamped) bearings at the fan station, whirling synchronously: in the (u, phi_y)
