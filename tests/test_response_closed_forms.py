@@ -21,8 +21,12 @@ References, each written out here from first principles:
   damping, ``m s^2 + beta k s + k (1 - i beta W) = 0`` (unstable forward whirl past
   ``W = sqrt(k / m)``).
 
-Measured (this machine): every closed form to <= 3e-14 relative (the damped orbit's
-semi-axes 2e-15, the bearing forces 6e-16), the eigenvalues to 2e-15.
+Measured (this machine), as errors of the dynamic stiffness (``backward``: near an
+undamped resonance the response itself is ill-conditioned by ``k / |k - m w^2|``): the
+single DOF 7.7e-16, its receptance 2.3e-17; the Jeffcott rotor 7.1e-14 (its beam shaft's
+condensed stiffness); orbit semi-axes against the singular values 1.1e-12, undamped against
+``|U|``, ``|V|`` 7.3e-13; bearing forces 1.4e-13; Rayleigh damping 3.9e-14; the internal-damping
+eigenvalues 1.3e-15; a modal superposition of every mode against the direct solve 3.8e-15.
 """
 
 import numpy as np
@@ -45,7 +49,7 @@ from bladeshaft.shaft import BeamShaft, Bearing, MatrixShaft, RayleighDamping, R
 from bladeshaft.solve import natural_modes
 
 M, K, C = 12.0, 3.0e6, 400.0  # single DOF: kg, N/m, N s/m (w_n = 500 rad/s)
-TOL = 1e-13  # relative to the largest value; the measured errors are in the docstring
+TOL = 1e-12  # as an error of the dynamic stiffness; the measured errors are in the docstring
 
 
 def single_dof(c: float) -> Rotor:

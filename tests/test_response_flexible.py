@@ -34,10 +34,13 @@ References:
   no work over a cycle (checked: ``<x'^T C_skew x'> = 0``). The same terms are formed from
   the harmonic solution (``1/2 Re(.)`` of the complex amplitudes) and must agree.
 
-Measured (this machine): steady state vs integration 6.9e-12 (unbalance), 2.2e-11 (3x),
-1.8e-11 (0.5x) of the largest amplitude; tip harmonics vs the reported forward / backward
-amplitudes 3e-11; energy balance of the integrated history 1.1e-12 of the input power, of
-the harmonic solution 2.2e-16; integrated vs harmonic averages 9e-11.
+Measured (this machine): steady state vs integration 4.3e-12 (unbalance), 1.5e-11 (3x),
+2.7e-12 (0.5x) of the largest amplitude; tip harmonics fitted to the integrated history vs
+the reported forward / backward amplitudes 1.8e-12, every blade alike; the integrated tip
+peaks 0.94, 0.84, 0.96 of the bound; the energy balance of the integrated history 8.3e-13
+of the input power, of the harmonic solution 3.8e-16; integrated vs harmonic cycle averages
+4.4e-13 (the drive term is an input at 0.5x and 1x, an absorption at 3x; the cross-coupled
+stiffness feeds the forward whirl of the unbalance, 25 % of the force's input).
 """
 
 import numpy as np
@@ -140,9 +143,17 @@ def harmonics(signal, t, freqs):
 
 
 def sampled_peak(d):
-    """``max_theta |Re(D e^{i theta})|`` by sampling (an independent ellipse peak)."""
-    theta = np.linspace(0.0, 2 * np.pi, 20001)
-    return float(np.max(np.linalg.norm((np.outer(np.exp(1j * theta), d)).real, axis=1)))
+    """``max_theta |Re(D e^{i theta})|``: sampled, then refined by a bounded search (an
+    ellipse peak found without its formula)."""
+    from scipy.optimize import minimize_scalar
+
+    size = lambda th: float(np.linalg.norm((np.exp(1j * th) * d).real))  # noqa: E731
+    theta = np.linspace(0.0, 2 * np.pi, 721)
+    i = int(np.argmax([size(th) for th in theta]))
+    best = minimize_scalar(lambda th: -size(th), bounds=(theta[max(i - 1, 0)],
+                                                         theta[min(i + 1, 720)]),
+                           method="bounded", options={"xatol": 1e-12})
+    return -best.fun
 
 
 @pytest.fixture(scope="module", params=list(CASES))
@@ -181,8 +192,8 @@ def test_blade_amplitudes_in_the_disk_frame(case, rotor):
         if w == speed:
             continue  # the forward part is static: its amplitude is not seen by one blade
         fwd, bwd = harmonics(d, t, [w - speed, w + speed])
-        assert sampled_peak(fwd) == pytest.approx(blade.forward_tip_amplitude_m[0], rel=1e-8)
-        assert sampled_peak(bwd) == pytest.approx(blade.backward_tip_amplitude_m[0], rel=1e-8)
+        assert sampled_peak(fwd) == pytest.approx(blade.forward_tip_amplitude_m[0], rel=1e-9)
+        assert sampled_peak(bwd) == pytest.approx(blade.backward_tip_amplitude_m[0], rel=1e-9)
     assert blade.tip_amplitude_m[0] == pytest.approx(
         blade.forward_tip_amplitude_m[0] + blade.backward_tip_amplitude_m[0], rel=1e-15)
     assert blade.max_amplitude_m[0] >= blade.tip_amplitude_m[0] * (1 - 1e-12)
@@ -232,4 +243,4 @@ def test_input_power_equals_dissipated_power(case, rotor):
     assert abs(h_force + h_bearing + h_drive - h_d_stationary - h_d_rotating) < 1e-12 * scale
     for got, want in ((p_force, h_force), (p_bearing, h_bearing), (p_drive, h_drive),
                       (d_stationary, h_d_stationary), (d_rotating, h_d_rotating)):
-        assert abs(got - want) < 1e-8 * scale, name
+        assert abs(got - want) < 1e-10 * scale, name

@@ -21,7 +21,8 @@ Layers, each importing only those below it (SI units throughout):
   rotor), ``assembly`` (M, C, K and their speed polynomials), ``solve`` (complex modes,
   whirl, stability), ``sweep`` (Campbell and stiffness sweeps, tracking, critical speed
   map), ``resonance`` (engine-order crossings, critical speeds, interference margins),
-  ``shapes`` (shaft-line shapes);
+  ``shapes`` (shaft-line shapes), ``response`` (forced response: unbalance, shaft-borne
+  loads, FRFs, blade amplitudes, the crossing table);
 - disk front ends: ``truss`` (lumped trusses), ``fe`` (the built-in FE bladed disk);
 - application: ``io`` (model file, disk.npz, results), ``analysis`` (the main job's steps),
   ``plot`` (every figure), ``cli`` (command line).
@@ -32,6 +33,17 @@ from .errors import BladeshaftError, BladeshaftWarning, ModelError, SolverError
 from .io import load_disk_npz, load_model, save_disk_npz
 from .model import HUB_DOFS, BladedDisk, MountedDisk, Rotor, Shaft
 from .resonance import CriticalSpeed, Resonance, critical_speeds, resonances
+from .response import (
+    Excitation,
+    ForcedResponse,
+    HarmonicLoad,
+    Unbalance,
+    crossing_peaks,
+    forced_response,
+    frequency_response,
+    harmonic_response,
+    unbalance_response,
+)
 from .solve import ModalSolution, natural_modes
 from .sweep import CriticalSpeedMap, Sweep, campbell, critical_speed_map, stiffness_sweep
 
@@ -42,6 +54,9 @@ __all__ = [
     "BladeshaftWarning",
     "CriticalSpeed",
     "CriticalSpeedMap",
+    "Excitation",
+    "ForcedResponse",
+    "HarmonicLoad",
     "Matrices",
     "ModalSolution",
     "ModelError",
@@ -51,15 +66,21 @@ __all__ = [
     "Shaft",
     "SolverError",
     "Sweep",
+    "Unbalance",
     "assemble",
     "campbell",
     "critical_speed_map",
     "critical_speeds",
+    "crossing_peaks",
+    "forced_response",
+    "frequency_response",
+    "harmonic_response",
     "load_disk_npz",
     "load_model",
     "natural_modes",
     "resonances",
     "save_disk_npz",
     "stiffness_sweep",
+    "unbalance_response",
 ]
 __version__ = "0.1.0"
