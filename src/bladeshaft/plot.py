@@ -2,18 +2,33 @@
 
 Each function takes ``ax=`` (a new figure when ``None``), labels its axes with quantity
 and unit, rejects unknown keywords (``TypeError``, Python's own) and returns the axes.
-Forward whirl is drawn solid, backward dashed; uncoupled curves thin grey; unstable
-stretches of a curve (growth beyond the solve's error bound) overdrawn thick red.
+
+What tells curves apart (:mod:`bladeshaft.styles`): each tracked curve has its own colour,
+forward-whirl stretches solid, backward dashed (no (colour, line style) pair repeats in a
+figure), and a legend entry ``"3: disk 1 FW"`` naming what it is
+(:mod:`bladeshaft.character`); uncoupled curves are thin grey, dotted (flexible disk on a
+rigid shaft) or dash-dot (rigid disk on the flexible shaft); engine-order lines thin black,
+labelled ``kEO``; unstable stretches (growth beyond the solve's error bound) overdrawn
+thick red. Legends sit outside the axes, to the right. Speed axes carry a second axis in
+rpm on top. ``max_frequency_hz`` caps the frequency axis (curves wholly above it are left
+out of the figure and its legend, never out of the data files).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .styles import (
+    CURVE_COLOURS,
+    ENGINE_ORDER_COLOUR,
+    UNCOUPLED_STYLES,
+    UNSTABLE_COLOUR,
+    curve_style,
+)
 from .symmetry import engine_order_nodal_diameter
 
 if TYPE_CHECKING:
@@ -30,52 +45,125 @@ __all__ = ["campbell_diagram", "stiffness_diagram", "convergence_diagram", "inte
            "strip_convergence_diagram", "stiffness_case_diagram", "critical_speed_map_diagram",
            "shaft_line_diagram", "bode_diagram", "polar_diagram", "orbit_diagram",
            "blade_amplitude_diagram", "crossing_diagram", "frf_diagram", "response_figures",
-           "main_job_figures", "save_main_job_figures"]
+           "response_figure_names", "main_job_figures", "save_main_job_figures",
+           "figure_names"]
+
+RPM_PER_RAD_S = 30.0 / np.pi
+_UNCOUPLED_LW = 0.9
+_CURVE_LW = 1.6
 
 
-def _axes(ax):
+def _axes(ax, *, top_axis: bool = False):
     if ax is None:
         import matplotlib.pyplot as plt
 
-        fig, ax = plt.subplots(figsize=(8, 6))
-        # fixed margins: constrained layout costs about a second per figure
-        fig.subplots_adjust(left=0.1, right=0.97, bottom=0.09, top=0.94)
+        fig, ax = plt.subplots(figsize=(10.5, 6.2))
+        # fixed margins (constrained layout costs about a second per figure); the right
+        # 30 % holds the legend, outside the data
+        fig.subplots_adjust(left=0.075, right=0.69, bottom=0.09, top=0.86 if top_axis else 0.93)
     return ax
 
 
-def _finish(ax, *, xlabel: str, ylabel: str, title: str, ncol: int = 1, which: str = "major"):
-    """Labels with units, title, grid and legend: the last step of every figure."""
+def _proxy(**kwargs):
+    """A legend handle that is not drawn in the axes."""
+    from matplotlib.lines import Line2D
+
+    return Line2D([], [], **kwargs)
+
+
+def _finish(ax, entries, *, xlabel: str, ylabel: str, title: str, which: str = "major"):
+    """Labels with units, title, grid and the legend outside the axes: every figure's end."""
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(alpha=0.3, which=which)
-    ax.legend(fontsize=7, ncol=ncol, loc="upper left")
+    handles, labels = zip(*entries, strict=True) if entries else ((), ())
+    ncol = 1 if len(entries) <= 30 else 2
+    ax.legend(handles, labels, fontsize=7, ncol=ncol, loc="upper left",
+              bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, frameon=False)
     return ax
 
 
-def _whirl_segments(x, y, forward):
-    """Split a curve into runs of constant whirl (each run keeps one end point shared)."""
-    runs, start = [], 0
-    for i in range(1, len(x) + 1):
-        if i == len(x) or forward[i] != forward[start]:
-            stop = min(i + 1, len(x))
-            runs.append((x[start:stop], y[start:stop], bool(forward[start])))
-            start = i
-    return runs
+def _labelled(ax) -> list:
+    """The legend entries of the artists drawn with a ``label`` (for :func:`_finish`)."""
+    return list(zip(*ax.get_legend_handles_labels(), strict=True))
 
 
-def _curves(ax, x, sweep: Sweep, *, color=None, lw=1.6, labels=True):
-    unstable = sweep.unstable
+def _top(frequency_hz, cap: float | None, margin: float = 1.05) -> float:
+    """Top of a frequency axis: a margin over the data, at most ``cap``."""
+    top = margin * float(np.nanmax(frequency_hz, initial=1.0))
+    return top if cap is None else min(top, float(cap))
+
+
+def _with_gaps(xs: Sequence[np.ndarray], ys: Sequence[np.ndarray]):
+    """Concatenate polylines into one, separated by NaN (one Line2D for many curves)."""
+    if not xs:
+        return np.array([]), np.array([])
+    gap = np.array([np.nan])
+    x = np.concatenate([a for x in xs for a in (np.asarray(x, float), gap)])
+    y = np.concatenate([a for y in ys for a in (np.asarray(y, float), gap)])
+    return x, y
+
+
+def _whirl_masks(forward: np.ndarray):
+    """Points of the forward and backward polylines.
+
+    Each run keeps the next point, so a change of whirl between two points is drawn in
+    the style of the first.
+    """
+    backward = ~forward
+    fw = forward.copy()
+    bw = backward.copy()
+    fw[1:] |= forward[:-1]
+    bw[1:] |= backward[:-1]
+    return fw, bw
+
+
+def _tracked_curves(ax, x, sweep: Sweep, top: float, *, labels: bool = True) -> list:
+    """Each tracked curve in its colour, whirl by line style; returns its legend entries."""
+    entries = []
+    names = sweep.curve_labels() if labels and sweep.mass is not None else None
+    unstable_x, unstable_y = [], []
     for j in range(sweep.n_modes):
-        c = color or f"C{j % 10}"
-        fw = sweep.forward_fraction[:, j] >= 0.5
-        for k, (xs, ys, is_fw) in enumerate(_whirl_segments(x, sweep.frequency_hz[:, j], fw)):
-            ax.plot(xs, ys, color=c, lw=lw, ls="-" if is_fw else "--",
-                    label=f"mode {j + 1}" if labels and k == 0 else None)
-        if np.any(unstable[:, j]):
-            ys = np.where(unstable[:, j], sweep.frequency_hz[:, j], np.nan)
-            ax.plot(x, ys, color="red", lw=lw + 2.5, alpha=0.45, solid_capstyle="round")
-    return bool(np.any(unstable))
+        y = sweep.frequency_hz[:, j]
+        if np.nanmin(y) > top:
+            continue  # wholly above the frequency cap
+        colour, fw_style, bw_style = curve_style(j)
+        forward = sweep.forward_fraction[:, j] >= 0.5
+        for mask, style in zip(_whirl_masks(forward), (fw_style, bw_style), strict=True):
+            if np.count_nonzero(mask) >= 2 or (mask.all() and mask.size == 1):
+                ax.plot(x, np.where(mask, y, np.nan), color=colour, ls=style, lw=_CURVE_LW)
+        name = f"{j + 1}" + (f": {names[j]}" if names is not None else "")
+        main = fw_style if np.mean(forward) >= 0.5 else bw_style
+        entries.append((_proxy(color=colour, ls=main, lw=_CURVE_LW), name))
+        if np.any(sweep.unstable[:, j]):
+            unstable_x.append(x)
+            unstable_y.append(np.where(sweep.unstable[:, j], y, np.nan))
+    if unstable_x:
+        ax.plot(*_with_gaps(unstable_x, unstable_y), color=UNSTABLE_COLOUR, lw=_CURVE_LW + 2.5,
+                alpha=0.45, solid_capstyle="round")
+        entries.append((_proxy(color=UNSTABLE_COLOUR, lw=4, alpha=0.45), "unstable"))
+    return entries
+
+
+def _uncoupled(ax, x_of, uncoupled: Mapping[str, Sweep] | None) -> list:
+    """Each uncoupled system as one thin grey line (all its curves, NaN-separated)."""
+    entries = []
+    for name, other in (uncoupled or {}).items():
+        colour, style = UNCOUPLED_STYLES.get(name, ("#8c8c8c", (0, (3, 1, 1, 1))))
+        x = x_of(other)
+        ax.plot(*_with_gaps([x] * other.n_modes, list(other.frequency_hz.T)), color=colour,
+                ls=style, lw=_UNCOUPLED_LW)
+        entries.append((_proxy(color=colour, ls=style, lw=_UNCOUPLED_LW),
+                        f"uncoupled: {name}"))
+    return entries
+
+
+_WHIRL_ENTRIES = (("-", "forward whirl (solid)"), ("--", "backward whirl (dashed)"))
+
+
+def _whirl_entries() -> list:
+    return [(_proxy(color="0.25", ls=ls, lw=_CURVE_LW), text) for ls, text in _WHIRL_ENTRIES]
 
 
 def campbell_diagram(
@@ -88,6 +176,7 @@ def campbell_diagram(
     uncoupled: Mapping[str, Sweep] | None = None,
     max_frequency_hz: float | None = None,
     operating_range_rad_s: tuple[float, float] | None = None,
+    rpm_axis: bool = True,
     title: str | None = None,
 ):
     """Frequencies against spin speed, with engine-order lines ``k Omega``.
@@ -99,46 +188,62 @@ def campbell_diagram(
     engine_orders : sequence of int
         Orders k of the excitation lines ``f = k Omega / 2 pi``.
     resonances : sequence of Resonance
-        Marked as points.
+        Marked as open circles.
     critical_speeds : sequence of CriticalSpeed
         Marked as crosses on the 1x line (drawn if order 1 is not among ``engine_orders``).
     uncoupled : mapping of name to Sweep, optional
         Drawn thin grey for comparison (paper Fig. 14).
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz] (default: 5 % over the highest frequency).
     operating_range_rad_s : (low, high), optional
         Shaded speed band [rad/s].
+    rpm_axis : bool
+        A second speed axis in rpm on top.
     """
-    ax = _axes(ax)
+    ax = _axes(ax, top_axis=rpm_axis)
     speed = sweep.speed_rad_s
+    top = _top(sweep.frequency_hz, max_frequency_hz)
+    entries = []
     if operating_range_rad_s is not None:
-        ax.axvspan(*operating_range_rad_s, color="C1", alpha=0.08, lw=0,
-                   label="operating range")
-    for name, other in (uncoupled or {}).items():
-        _curves(ax, other.speed_rad_s, other, color="0.6", lw=0.9, labels=False)
-        ax.plot([], [], color="0.6", lw=0.9, label=f"uncoupled: {name}")
-    if _curves(ax, speed, sweep):
-        ax.plot([], [], color="red", lw=4, alpha=0.45, label="unstable")
-    top = max_frequency_hz or 1.05 * float(np.nanmax(sweep.frequency_hz, initial=1.0))
+        patch = ax.axvspan(*operating_range_rad_s, color="#ffa500", alpha=0.1, lw=0)
+        entries.append((patch, "operating range"))
+    entries += _uncoupled(ax, lambda sw: sw.speed_rad_s, uncoupled)
+    curves = _tracked_curves(ax, speed, sweep, top)
+    xs, ys = [], []
     for k in engine_orders:
-        ax.plot(speed, k * speed / (2 * np.pi), color="k", lw=0.6, alpha=0.5)
         s_end = min(speed[-1], top * 2 * np.pi / k)
-        ax.annotate(f"{k}EO", (s_end, k * s_end / (2 * np.pi)), fontsize=7, alpha=0.7,
-                    xytext=(2, 2), textcoords="offset points")
-    if resonances:
-        ax.plot([r.speed_rad_s for r in resonances], [r.frequency_hz for r in resonances],
-                "o", ms=4, mfc="none", mec="k", label="resonance")
+        xs.append([speed[0], s_end])
+        ys.append([k * speed[0] / (2 * np.pi), k * s_end / (2 * np.pi)])
+        ax.annotate(f"{k}EO", (s_end, k * s_end / (2 * np.pi)), fontsize=7,
+                    xytext=(2, 2), textcoords="offset points", annotation_clip=False)
+    if xs:
+        ax.plot(*_with_gaps(xs, ys), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
+        entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6),
+                        "engine orders kΩ (kEO)"))
+    shown = [r for r in resonances if r.frequency_hz <= top]
+    if shown:
+        ax.plot([r.speed_rad_s for r in shown], [r.frequency_hz for r in shown],
+                ls="none", marker="o", ms=4, mfc="none", mec="k")
+        entries.append((_proxy(ls="none", marker="o", ms=4, mfc="none", mec="k"),
+                        "resonance"))
     if critical_speeds:
         if 1 not in engine_orders:
-            ax.plot(speed, speed / (2 * np.pi), color="k", lw=0.6, alpha=0.5)
+            ax.plot(speed, speed / (2 * np.pi), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
         ax.plot([c.speed_rad_s for c in critical_speeds],
-                [c.frequency_hz for c in critical_speeds], "x", ms=7, mew=1.6, color="k",
-                label="critical speed (1x)")
-    ax.plot([], [], "k-", lw=1.2, label="forward whirl")
-    ax.plot([], [], "k--", lw=1.2, label="backward whirl")
+                [c.frequency_hz for c in critical_speeds], ls="none", marker="x", ms=7,
+                mew=1.6, color="k")
+        entries.append((_proxy(ls="none", marker="x", ms=7, mew=1.6, color="k"),
+                        "critical speed (1x)"))
+    entries += _whirl_entries() + curves
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(0, top)
-    return _finish(ax, xlabel="spin speed $\\Omega$ [rad/s]",
+    if rpm_axis:
+        sec = ax.secondary_xaxis("top", functions=(lambda w: w * RPM_PER_RAD_S,
+                                                   lambda r: r / RPM_PER_RAD_S))
+        sec.set_xlabel("spin speed [rpm]")
+    return _finish(ax, entries, xlabel="spin speed Ω [rad/s]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
-                   title=title or "Campbell diagram", ncol=2)
+                   title=title or "Campbell diagram")
 
 
 def stiffness_diagram(
@@ -153,57 +258,66 @@ def stiffness_diagram(
     """Frequencies against shaft stiffness at one speed (paper Figs. 5-12).
 
     With ``ei_n_m2`` (the cantilever's nominal EI) the abscissa is ``EI`` [N m^2],
-    otherwise the dimensionless factor on the shaft stiffness matrix.
+    otherwise the dimensionless factor on the shaft stiffness matrix. ``max_frequency_hz``
+    caps the frequency axis [Hz].
     """
     ax = _axes(ax)
     scale = 1.0 if ei_n_m2 is None else ei_n_m2
-    for name, other in (uncoupled or {}).items():
-        _curves(ax, other.parameter * scale, other, color="0.6", lw=0.9, labels=False)
-        ax.plot([], [], color="0.6", lw=0.9, label=f"uncoupled: {name}")
-    if _curves(ax, sweep.parameter * scale, sweep):
-        ax.plot([], [], color="red", lw=4, alpha=0.45, label="unstable")
+    top = _top(sweep.frequency_hz, max_frequency_hz)
+    entries = _uncoupled(ax, lambda sw: sw.parameter * scale, uncoupled)
+    curves = _tracked_curves(ax, sweep.parameter * scale, sweep, top)
     ax.set_xscale("log")
-    if max_frequency_hz:
-        ax.set_ylim(0, max_frequency_hz)
-    else:
-        ax.set_ylim(bottom=0)
-    ax.plot([], [], "k-", lw=1.2, label="forward whirl")
-    ax.plot([], [], "k--", lw=1.2, label="backward whirl")
-    return _finish(ax, xlabel="shaft bending stiffness EI [N m$^2$]" if ei_n_m2 is not None
+    ax.set_ylim(0, top)
+    entries += _whirl_entries() + curves
+    return _finish(ax, entries,
+                   xlabel="shaft bending stiffness EI [N m²]" if ei_n_m2 is not None
                    else "shaft stiffness scale [-]",
                    ylabel=f"natural frequency [Hz] ({sweep.frame} frame)",
-                   title=title or f"frequency vs shaft stiffness, $\\Omega$ = "
-                   f"{sweep.speed_rad_s[0]:g} rad/s", ncol=2, which="both")
+                   title=title or f"frequency vs shaft stiffness, Ω = "
+                   f"{sweep.speed_rad_s[0]:g} rad/s", which="both")
 
 
 def convergence_diagram(convergence: Sequence[ModalConvergence], *, ax=None,
-                        title: str | None = None):
+                        max_frequency_hz: float | None = None, title: str | None = None):
     """Fixed-hub rotating frequencies against the number of disk pairs (paper Fig. 4).
 
     Parameters
     ----------
     convergence : sequence of ModalConvergence
         From :func:`bladeshaft.sweep.modal_convergence`, one per stiffening source; the
-        first is drawn solid with markers, the others dashed (e.g. geometric stiffness
-        against strips).
+        first is drawn solid with markers, the second dashed (e.g. geometric stiffness
+        against strips). Each frequency rank has its own colour.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz].
     """
     ax = _axes(ax)
+    if len(convergence) > 2:
+        raise ValueError("convergence_diagram draws one or two stiffening sources")
+    top = _top(np.concatenate([c.frequency_hz.ravel() for c in convergence]), max_frequency_hz)
+    entries = []
+    ranks = max(c.frequency_hz.shape[1] for c in convergence)
     for k, conv in enumerate(convergence):
         table = conv.frequency_hz
         n = np.arange(1, table.shape[0] + 1)
         for j in range(table.shape[1]):
-            ax.plot(n, table[:, j], color=f"C{(j // 2) % 10}", ls="-" if k == 0 else "--",
+            colour, fw, bw = curve_style(j)
+            ax.plot(n, table[:, j], color=colour, ls=fw if k == 0 else bw,
                     marker="o" if k == 0 else None, ms=3, lw=1.2)
-        ax.plot([], [], "k-" if k == 0 else "k--", marker="o" if k == 0 else None, ms=3,
-                label=f"stiffening: {conv.stiffening_source.replace('_', ' ')}")
+        entries.append((_proxy(color="0.25", ls="-" if k == 0 else "--",
+                               marker="o" if k == 0 else None, ms=3),
+                        f"stiffening: {conv.stiffening_source.replace('_', ' ')}"))
+    for j in range(ranks):
+        entries.append((_proxy(color=curve_style(j)[0], lw=1.2), f"frequency {j + 1}"))
+    ax.set_ylim(0, top)
     speed = convergence[0].speed_rad_s
-    return _finish(ax, xlabel="number of nonrotating ND = 1 mode pairs b [-]",
+    return _finish(ax, entries, xlabel="number of nonrotating ND = 1 mode pairs b [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
-                   title=title or f"convergence in disk modes, $\\Omega$ = {speed:g} rad/s")
+                   title=title or f"convergence in disk modes, Ω = {speed:g} rad/s")
 
 
 def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
-                         engine_orders: Sequence[int] = (), ax=None, title: str | None = None):
+                         engine_orders: Sequence[int] = (), ax=None,
+                         max_frequency_hz: float | None = None, title: str | None = None):
     """ZZENF (SAFE) interference diagram at one speed of ``diagram``.
 
     Parameters
@@ -215,32 +329,41 @@ def interference_diagram(diagram: InterferenceDiagram, *, speed_index: int = 0,
         and excites nodal diameter ``min(k mod N, N - k mod N)``.
     engine_orders : sequence of int
         Orders drawn on the zigzag excitation line.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz].
     """
     ax = _axes(ax)
     nd = np.asarray(diagram.nodal_diameters)
     frequency_hz = diagram.frequency_hz[speed_index]
     speed_rad_s = float(diagram.speeds_rad_s[speed_index])
+    entries = []
     for j in range(frequency_hz.shape[1]):
-        ax.plot(nd, frequency_hz[:, j], "o-", ms=3, lw=1.0, color=f"C{j % 10}",
-                label=f"family {j + 1}")
+        colour, style, _ = curve_style(j)
+        ax.plot(nd, frequency_hz[:, j], marker="o", ls=style, ms=3, lw=1.0, color=colour)
+        entries.append((_proxy(color=colour, ls=style, marker="o", ms=3), f"family {j + 1}"))
     orders = np.arange(0, max(engine_orders, default=0) + 1)
     zig_x = [engine_order_nodal_diameter(k, diagram.n_blades) for k in orders]
     zig_y = orders * speed_rad_s / (2 * np.pi)
-    ax.plot(zig_x, zig_y, "k-", lw=0.8, alpha=0.7, label="engine-order excitation")
+    ax.plot(zig_x, zig_y, color=ENGINE_ORDER_COLOUR, lw=0.8, alpha=0.7)
+    entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.8, alpha=0.7),
+                    "engine-order excitation"))
+    top = _top([float(np.nanmax(frequency_hz)), float(zig_y.max())], max_frequency_hz,
+               margin=1.1)
     for k in engine_orders:
-        ax.annotate(f"{k}EO", (zig_x[k], zig_y[k]), fontsize=7, xytext=(3, -3),
-                    textcoords="offset points")
+        if zig_y[k] <= top:
+            ax.annotate(f"{k}EO", (zig_x[k], zig_y[k]), fontsize=7, xytext=(3, -3),
+                        textcoords="offset points")
     ax.set_xticks(nd)
-    ax.set_ylim(0, 1.1 * max(float(np.nanmax(frequency_hz)), float(zig_y.max())))
-    return _finish(ax, xlabel="nodal diameter [-]",
+    ax.set_ylim(0, top)
+    return _finish(ax, entries, xlabel="nodal diameter [-]",
                    ylabel="natural frequency [Hz] (rotating frame, hub clamped)",
-                   title=title or f"interference (ZZENF) diagram, $\\Omega$ = "
+                   title=title or f"interference (ZZENF) diagram, Ω = "
                    f"{speed_rad_s:g} rad/s")
 
 
 def strip_convergence_diagram(strips: StripConvergence, *,
                               reference: ModalConvergence | None = None, ax=None,
-                              title: str | None = None):
+                              max_frequency_hz: float | None = None, title: str | None = None):
     """Fixed-hub rotating frequencies against the strip breakdown (paper Fig. 3).
 
     Parameters
@@ -249,27 +372,41 @@ def strip_convergence_diagram(strips: StripConvergence, *,
         Frequencies with each coarse breakdown.
     reference : ModalConvergence, optional
         The same disk with the FE geometric stiffness: its all-pairs row drawn dashed.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz].
     """
     ax = _axes(ax)
     table = strips.frequency_hz
     reference_hz = None if reference is None else reference.frequency_hz[-1]
     x = np.arange(len(strips.counts))
+    top = _top(table if reference_hz is None else np.append(table, reference_hz),
+               max_frequency_hz)
+    entries = []
     for j in range(table.shape[1]):
-        ax.plot(x, table[:, j], "o-", ms=3, lw=1.2, color=f"C{(j // 2) % 10}")
+        colour, fw, bw = curve_style(j)
+        ax.plot(x, table[:, j], marker="o", ls=fw, ms=3, lw=1.2, color=colour)
         if reference_hz is not None:
-            ax.axhline(reference_hz[j], color=f"C{(j // 2) % 10}", ls="--", lw=0.8)
-    ax.plot([], [], "ko-", ms=3, label="strip method")
+            ax.axhline(reference_hz[j], color=colour, ls=bw, lw=0.8)
+    entries.append((_proxy(color="0.25", marker="o", ms=3), "strip method"))
     if reference_hz is not None:
-        ax.plot([], [], "k--", lw=0.8, label="FE geometric stiffness")
+        entries.append((_proxy(color="0.25", ls="--", lw=0.8), "FE geometric stiffness"))
+    for j in range(table.shape[1]):
+        entries.append((_proxy(color=curve_style(j)[0], lw=1.2), f"frequency {j + 1}"))
     ax.set_xticks(x, [f"{r} x {t}" for r, t in strips.counts])
-    return _finish(ax, xlabel="strips per blade: radial x tangential [-]",
+    ax.set_ylim(0, top)
+    return _finish(ax, entries, xlabel="strips per blade: radial x tangential [-]",
                    ylabel="fixed-hub rotating frequency [Hz] (rotating frame)",
-                   title=title or f"convergence in strips, $\\Omega$ = "
+                   title=title or f"convergence in strips, Ω = "
                    f"{strips.speed_rad_s:g} rad/s")
 
 
-def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None, ax=None):
-    """One case of the stiffness study: coupled and uncoupled curves (paper Figs. 5-12)."""
+def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None, ax=None,
+                           max_frequency_hz: float | None = None):
+    """One case of the stiffness study: coupled and uncoupled curves (paper Figs. 5-12).
+
+    The frequency axis ends 30 % above the highest flexible-disk frequency (or at
+    ``max_frequency_hz`` [Hz] if lower).
+    """
     flexible = case.uncoupled.flexible_disk
     unc = {}
     if flexible is not None:
@@ -277,8 +414,10 @@ def stiffness_case_diagram(case: StiffnessCase, *, ei_n_m2: float | None = None,
     if case.uncoupled.rigid_disk is not None:
         unc["rigid disk, flexible shaft"] = case.uncoupled.rigid_disk
     top = 1.3 * float(np.max((flexible or case.coupled).frequency_hz[0]))
+    if max_frequency_hz is not None:
+        top = min(top, float(max_frequency_hz))
     pairs = f"{case.n_modes} disk mode pair{'s' if case.n_modes != 1 else ''}"
-    title = (f"frequency vs shaft stiffness, $\\Omega$ = {case.speed_rad_s:g} rad/s, {pairs}"
+    title = (f"frequency vs shaft stiffness, Ω = {case.speed_rad_s:g} rad/s, {pairs}"
              f"{'' if case.coriolis else ', Coriolis neglected'}")
     return stiffness_diagram(case.coupled, uncoupled=unc, ei_n_m2=ei_n_m2,
                              max_frequency_hz=top, title=title, ax=ax)
@@ -318,9 +457,10 @@ def critical_speed_map_diagram(cmap: CriticalSpeedMap, *, ax=None, title: str | 
     finite = finite[np.isfinite(finite)]
     if finite.size:
         ax.set_ylim(0.8 * finite.min(), cmap.max_speed_rad_s)
-    return _finish(ax, xlabel="common bearing stiffness k [N/m] (isotropic, undamped)",
-                   ylabel="critical speed $\\Omega$ [rad/s]",
-                   title=title or "undamped critical speed map", ncol=2, which="both")
+    return _finish(ax, _labelled(ax),
+                   xlabel="common bearing stiffness k [N/m] (isotropic, undamped)",
+                   ylabel="critical speed Ω [rad/s]",
+                   title=title or "undamped critical speed map", which="both")
 
 
 def shaft_line_diagram(shapes: Sequence[ShaftLineShape], *, ax=None, title: str | None = None):
@@ -351,9 +491,27 @@ def shaft_line_diagram(shapes: Sequence[ShaftLineShape], *, ax=None, title: str 
             ax.plot(first.bearing_z_m, np.full(first.bearing_z_m.size, -1.1), "^", ms=9,
                     color="0.3", label="bearing")
     ax.set_ylim(-1.25, 1.25)
-    return _finish(ax, xlabel="axial position Z [m]",
+    return _finish(ax, _labelled(ax), xlabel="axial position Z [m]",
                    ylabel="deflection Re(u), Re(v) (largest amplitude 1) [-]",
-                   title=title or "deflected shaft line", ncol=1)
+                   title=title or "deflected shaft line")
+
+
+def figure_names(result: AnalysisResult) -> list[str]:
+    """File names of :func:`main_job_figures`, in order, without drawing anything."""
+    names = ["campbell.png"]
+    if result.critical_speed_map is not None:
+        names.append("critical_speed_map.png")
+    names += [f"shaft_line_{i + 1}.png" for i in range(len(result.shapes))]
+    names += [f"stiffness_{c.speed_rad_s:g}rad_s_b{c.n_modes}"
+              f"{'' if c.coriolis else '_no_coriolis'}.png" for c in result.stiffness_cases]
+    if result.convergence:
+        names.append("convergence_modes.png")
+    if result.strip_convergence is not None:
+        names.append("convergence_strips.png")
+    if result.interference is not None:
+        names += [f"interference_{float(s):g}rad_s.png"
+                  for s in result.interference.speeds_rad_s]
+    return names + response_figure_names(result)
 
 
 def _stations(response, stations):
@@ -374,8 +532,20 @@ def _excitation_label(response: ForcedResponse) -> str:
     return f"{e.name} (fixed {e.frequency_hz:g} Hz)"
 
 
+def _rpm_axis(ax) -> None:
+    sec = ax.secondary_xaxis("top", functions=(lambda w: w * RPM_PER_RAD_S,
+                                               lambda r: r / RPM_PER_RAD_S))
+    sec.set_xlabel("spin speed [rpm]")
+
+
+def _positive(values: np.ndarray) -> np.ndarray:
+    """Amplitudes for a log axis: exact zeros (a speed at rest) left out."""
+    values = np.asarray(values, dtype=float)
+    return np.where(values > 0, values, np.nan)
+
+
 def bode_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = None, ax=None,
-                 title: str | None = None):
+                 rpm_axis: bool = True, title: str | None = None):
     """Amplitude (log) and phase of ``u`` (solid) and ``v`` (dashed) against spin speed.
 
     Parameters
@@ -385,38 +555,42 @@ def bode_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = N
         Stations drawn (default all of the response), one colour each.
     ax : pair of Axes, optional
         Amplitude and phase axes (a new two-panel figure when ``None``).
+    rpm_axis : bool
+        A second speed axis in rpm on top.
 
     Returns
     -------
     numpy.ndarray of two Axes
+        The amplitude axes (with the legend) first.
     """
     if ax is None:
         import matplotlib.pyplot as plt
 
-        fig, ax = plt.subplots(2, 1, figsize=(8, 7), sharex=True,
+        fig, ax = plt.subplots(2, 1, figsize=(10.5, 7.2), sharex=True,
                                gridspec_kw={"height_ratios": [3, 2]})
-        fig.subplots_adjust(left=0.11, right=0.97, bottom=0.08, top=0.94, hspace=0.08)
+        fig.subplots_adjust(left=0.085, right=0.69, bottom=0.08, top=0.88, hspace=0.08)
     amp, phase = ax
     speed = response.speed_rad_s
     for c, j in enumerate(_stations(response, stations)):
+        colour, solid, dashed = curve_style(c)
         s = int(response.stations[j])
-        for k, (name, ls) in enumerate((("u", "-"), ("v", "--"))):
+        for k, (name, ls) in enumerate((("u", solid), ("v", dashed))):
             x = response.amplitude[:, j, k]
-            with np.errstate(divide="ignore"):
-                amp.plot(speed, np.where(np.abs(x) > 0, np.abs(x), np.nan), ls=ls,
-                         color=f"C{c % 10}", lw=1.4, label=f"station {s}: {name}")
+            amp.plot(speed, _positive(np.abs(x)), ls=ls, color=colour, lw=_CURVE_LW,
+                     label=f"station {s}: {name}")
             moving = np.abs(x) > 0
             angle = np.full(speed.shape, np.nan)
             angle[moving] = np.degrees(np.unwrap(np.angle(x[moving])))
-            phase.plot(speed, angle, ls=ls, color=f"C{c % 10}", lw=1.0)
+            phase.plot(speed, angle, ls=ls, color=colour, lw=1.0)
     amp.set_yscale("log")
+    amp.set_xlim(speed[0], speed[-1])
     low, high = phase.get_ylim()
     phase.set_yticks(np.arange(90 * np.floor(low / 90), 90 * np.ceil(high / 90) + 1, 90))
-    _finish(amp, xlabel="", ylabel="amplitude |U|, |V| [m]",
-            title=title or f"Bode diagram: {_excitation_label(response)}", ncol=2,
-            which="both")
-    phase.set_xlim(speed[0], speed[-1])
-    phase.set_xlabel("spin speed $\\Omega$ [rad/s]")
+    if rpm_axis:
+        _rpm_axis(amp)
+    _finish(amp, _labelled(amp), xlabel="", ylabel="amplitude |U|, |V| [m]",
+            title=title or f"Bode diagram: {_excitation_label(response)}", which="both")
+    phase.set_xlabel("spin speed Ω [rad/s]")
     phase.set_ylabel("phase angle(U), angle(V), unwrapped [deg]")
     phase.grid(alpha=0.3)
     return np.array([amp, phase])
@@ -426,8 +600,9 @@ def polar_diagram(response: ForcedResponse, *, station: int | None = None, ax=No
                   labels: int = 8, title: str | None = None):
     """Polar (Nyquist) plot: the complex amplitudes ``U`` and ``V`` of one station over speed.
 
-    ``Re`` against ``Im`` [m], ``U`` solid, ``V`` dashed, about ``labels`` speeds annotated
-    [rad/s] along ``U``; the station defaults to the one with the largest orbit.
+    ``Re`` against ``Im`` [m], ``U`` solid, ``V`` dashed, about ``labels`` speeds [rad/s]
+    annotated along ``U`` (spread along the curve); the station defaults to the one with
+    the largest orbit.
     """
     ax = _axes(ax)
     if station is None:
@@ -436,22 +611,23 @@ def polar_diagram(response: ForcedResponse, *, station: int | None = None, ax=No
     else:
         j = _stations(response, [station])[0]
     speed = response.speed_rad_s
-    for k, (name, ls) in enumerate((("U", "-"), ("V", "--"))):
+    colour, solid, dashed = curve_style(0)
+    for k, (name, ls) in enumerate((("U", solid), ("V", dashed))):
         x = response.amplitude[:, j, k]
-        ax.plot(x.real, x.imag, ls=ls, color=f"C{k}", lw=1.4, marker=".", ms=3,
+        ax.plot(x.real, x.imag, ls=ls, color=colour, lw=1.4, marker=".", ms=3,
                 label=f"{name} (station {int(response.stations[j])})")
     u = response.amplitude[:, j, 0]
-    arc = np.r_[0.0, np.cumsum(np.abs(np.diff(u)))]  # labels spread along the curve
+    arc = np.r_[0.0, np.cumsum(np.abs(np.diff(u)))]
     if arc[-1] > 0:
         picks = np.unique(np.searchsorted(arc, np.linspace(0.0, arc[-1], max(labels, 2))))
         for i in np.minimum(picks, speed.size - 1):
             ax.annotate(f"{speed[i]:g}", (u[i].real, u[i].imag), fontsize=7, alpha=0.8,
                         xytext=(3, 3), textcoords="offset points")
-    ax.plot([0.0], [0.0], "k+", ms=8)
+    ax.plot([0.0], [0.0], ls="none", marker="+", ms=8, color="k", label="origin")
     ax.set_aspect("equal", adjustable="datalim")
-    return _finish(ax, xlabel="real part [m]", ylabel="imaginary part [m]",
-                   title=title or f"polar plot: {_excitation_label(response)}; labels: "
-                   "spin speed [rad/s]")
+    return _finish(ax, _labelled(ax), xlabel="real part [m]", ylabel="imaginary part [m]",
+                   title=title or f"polar plot: {_excitation_label(response)}; labels: spin "
+                   "speed [rad/s]")
 
 
 def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = None, ax=None,
@@ -463,58 +639,63 @@ def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = 
     """
     ax = _axes(ax)
     theta = np.linspace(0.0, 2.0 * np.pi, 181)
-    styles = ("-", "--", ":", "-.")
+    chosen = _stations(response, stations)
     for k, speed in enumerate(response.speed_rad_s):
-        for c, j in enumerate(_stations(response, stations)):
+        for c, j in enumerate(chosen):
+            colour, solid, dashed = curve_style(c + len(CURVE_COLOURS) * (k // 2))
+            ls = solid if k % 2 == 0 else dashed
             u, v = response.amplitude[k, j, 0], response.amplitude[k, j, 1]
             x, y = (u * np.exp(1j * theta)).real, (v * np.exp(1j * theta)).real
-            color = f"C{c % 10}"
-            ax.plot(x, y, ls=styles[k % len(styles)], color=color, lw=1.4,
+            ax.plot(x, y, ls=ls, color=colour, lw=1.4,
                     label=f"station {int(response.stations[j])} at {speed:g} rad/s "
                     f"({response.whirl[k, j]})")
-            ax.plot(x[0], y[0], "o", color=color, ms=4)
+            ax.plot(x[0], y[0], ls="none", marker="o", color=colour, ms=4)
             ax.annotate("", xy=(x[12], y[12]), xytext=(x[6], y[6]),
-                        arrowprops={"arrowstyle": "->", "color": color, "lw": 1.2})
-    ax.plot([0.0], [0.0], "k+", ms=8)
+                        arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.2})
+    ax.plot([0.0], [0.0], ls="none", marker="+", ms=8, color="k", label="centre")
     ax.set_aspect("equal", adjustable="datalim")
-    return _finish(ax, xlabel="X displacement u [m]", ylabel="Y displacement v [m]",
+    return _finish(ax, _labelled(ax), xlabel="X displacement u [m]",
+                   ylabel="Y displacement v [m]",
                    title=title or f"orbits: {_excitation_label(response)}; dot: t = 0")
 
 
 def blade_amplitude_diagram(response: ForcedResponse, *, resonances: Sequence[Resonance] = (),
                             operating_range_rad_s: tuple[float, float] | None = None, ax=None,
-                            title: str | None = None):
+                            rpm_axis: bool = True, title: str | None = None):
     """Blade amplitude bounds of every flexible disk against spin speed (log).
 
     Tip solid, largest point dashed, one colour per disk; the crossings of the response's
-    order (``resonances``, or rows of the crossing table) as thin vertical lines, the
-    operating range shaded.
+    order (``resonances``) as thin vertical lines, the operating range shaded.
     """
-    ax = _axes(ax)
+    ax = _axes(ax, top_axis=rpm_axis)
     speed = response.speed_rad_s
+    entries = []
     if operating_range_rad_s is not None:
-        ax.axvspan(*operating_range_rad_s, color="C1", alpha=0.08, lw=0,
-                   label="operating range")
+        patch = ax.axvspan(*operating_range_rad_s, color="#ffa500", alpha=0.1, lw=0)
+        entries.append((patch, "operating range"))
     for c, blade in enumerate(response.blades):
-        color = f"C{c % 10}"
+        colour, solid, dashed = curve_style(c)
         label = f"disk {blade.index} (station {blade.station}, {blade.n_blades} blades)"
-        for values, ls, what in ((blade.tip_amplitude_m, "-", "tip"),
-                                 (blade.max_amplitude_m, "--", "largest point")):
-            ax.plot(speed, np.where(values > 0, values, np.nan), ls=ls, color=color, lw=1.4,
-                    label=f"{label}: {what}")
+        for values, ls, what in ((blade.tip_amplitude_m, solid, "tip"),
+                                 (blade.max_amplitude_m, dashed, "largest point")):
+            line, = ax.plot(speed, _positive(values), ls=ls, color=colour, lw=_CURVE_LW)
+            entries.append((line, f"{label}: {what}"))
     order = response.excitation.order
     marked = sorted({c.speed_rad_s for c in resonances if order is not None
                      and c.order == order and speed[0] <= c.speed_rad_s <= speed[-1]})
-    for i, x in enumerate(marked):
-        ax.axvline(x, color="0.5", lw=0.7, ls=":",
-                   label="Campbell crossings of this order" if i == 0 else None)
+    if marked:  # one artist for every crossing (x in data, y across the axes)
+        xs, ys = _with_gaps([[x, x] for x in marked], [[0.0, 1.0]] * len(marked))
+        line, = ax.plot(xs, ys, color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.5, ls=":",
+                        transform=ax.get_xaxis_transform())
+        entries.append((line, f"Campbell crossings of {order:g}x"))
     ax.set_yscale("log")
     ax.set_xlim(speed[0], speed[-1])
-    _finish(ax, xlabel="spin speed $\\Omega$ [rad/s]",
-            ylabel="blade displacement amplitude (peak bound, disk frame) [m]",
-            title=title or f"blade amplitudes: {_excitation_label(response)}", which="both")
-    ax.legend(fontsize=7, loc="lower right")
-    return ax
+    if rpm_axis:
+        _rpm_axis(ax)
+    return _finish(ax, entries, xlabel="spin speed Ω [rad/s]",
+                   ylabel="blade displacement amplitude (peak bound, disk frame) [m]",
+                   title=title or f"blade amplitudes: {_excitation_label(response)}",
+                   which="both")
 
 
 def crossing_diagram(crossings: Sequence[CrossingPeak], *, ax=None, title: str | None = None):
@@ -524,54 +705,83 @@ def crossing_diagram(crossings: Sequence[CrossingPeak], *, ax=None, title: str |
     excitation's unit; hatched where the crossing is not resonant (the value is the flank
     of a neighbouring resonance).
     """
-    ax = _axes(ax)
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(10.5, max(4.0, 0.5 + 0.42 * len(crossings))))
+        fig.subplots_adjust(left=0.3, right=0.76, bottom=0.1, top=0.92)
     disks = sorted({d.index for c in crossings for d in c.disks})
     width = 0.8 / max(len(disks), 1)
-    for i, c in enumerate(crossings):
-        for d in c.disks:
-            k = disks.index(d.index)
-            ax.barh(i + (k - 0.5 * (len(disks) - 1)) * width, d.max_amplitude, height=width,
-                    color=f"C{k % 10}", hatch=None if d.resonant else "//",
-                    edgecolor="k" if not d.resonant else None, lw=0.3)
+    entries = []
     for k, index in enumerate(disks):
-        ax.barh([np.nan], [np.nan], color=f"C{k % 10}", label=f"disk {index}")
-    ax.barh([np.nan], [np.nan], color="w", hatch="//", edgecolor="k",
-            label="not resonant (flank)")
+        colour = curve_style(k)[0]
+        for i, c in enumerate(crossings):
+            for d in c.disks:
+                if d.index == index:
+                    ax.barh(i + (k - 0.5 * (len(disks) - 1)) * width, d.max_amplitude,
+                            height=width, color=colour, hatch=None if d.resonant else "//",
+                            edgecolor="k" if not d.resonant else colour, lw=0.3)
+        entries.append((_proxy(color=colour, lw=6), f"disk {index}"))
+    if any(not d.resonant for c in crossings for d in c.disks):
+        from matplotlib.patches import Patch
+
+        entries.append((Patch(facecolor="w", hatch="//", edgecolor="k"),
+                        "not resonant (a neighbour's flank)"))
     ax.set_yticks(range(len(crossings)),
-                  [f"mode {c.mode}, {c.order}x, {c.speed_rad_s:.0f} rad/s, {c.whirl[:3]}. "
+                  [f"mode {c.mode}, {c.order}x, {c.speed_rad_s:.0f} rad/s, {c.whirl}, "
                    f"[m per {c.unit}]" for c in crossings], fontsize=7)
-    ax.invert_yaxis()
+    ax.set_ylim(len(crossings) - 0.5, -0.5)
     ax.set_xscale("log")
-    ax.figure.subplots_adjust(left=0.36)
-    _finish(ax, xlabel="peak blade amplitude (largest point) per unit excitation [m per unit]",
-            ylabel="", title=title or "Campbell crossings: peak blade amplitude", which="both")
-    ax.legend(fontsize=7, loc="lower right")
-    return ax
+    return _finish(ax, entries,
+                   xlabel="peak blade amplitude (largest point) per unit excitation [m per "
+                   "unit]", ylabel="", title=title or "Campbell crossings: peak blade amplitude",
+                   which="both")
 
 
 def frf_diagram(frf: FrequencyResponse, *, ax=None, title: str | None = None):
-    """Receptance magnitudes ``|u| / F`` (solid) and ``|v| / F`` (dashed) against frequency.
+    """Receptance magnitudes ``|u| / F`` and ``|v| / F`` against frequency (log ordinate).
 
-    One colour per output station, one line width per spin speed (log ordinate).
+    One colour per output station and spin speed, ``u`` solid and ``v`` dashed.
     """
     ax = _axes(ax)
     for p, speed in enumerate(frf.speed_rad_s):
         for j, s in enumerate(frf.stations):
-            for k, (name, ls) in enumerate((("u", "-"), ("v", "--"))):
-                h = np.abs(frf.receptance[p, :, j, k])
-                ax.plot(frf.frequency_hz, np.where(h > 0, h, np.nan), ls=ls,
-                        color=f"C{j % 10}", lw=0.8 + 0.8 * p, alpha=0.9,
-                        label=f"{name}_{int(s)} at {speed:g} rad/s")
+            colour, solid, dashed = curve_style(p * frf.stations.size + j)
+            for k, (name, ls) in enumerate((("u", solid), ("v", dashed))):
+                ax.plot(frf.frequency_hz, _positive(np.abs(frf.receptance[p, :, j, k])),
+                        ls=ls, color=colour, lw=1.2,
+                        label=f"{name} at station {int(s)}, {speed:g} rad/s")
     ax.set_yscale("log")
     ax.set_xlim(frf.frequency_hz[0], frf.frequency_hz[-1])
-    return _finish(ax, xlabel="excitation frequency [Hz]",
+    return _finish(ax, _labelled(ax), xlabel="excitation frequency [Hz]",
                    ylabel=f"receptance [m/{frf.input_unit}]",
                    title=title or f"frequency response: unit {frf.input_coordinate} load at "
-                   f"station {frf.input_station}", ncol=2, which="both")
+                   f"station {frf.input_station}", which="both")
 
 
 def _slug(name: str) -> str:
     return "".join(ch if ch.isalnum() else "_" for ch in name.lower()).strip("_")
+
+
+def response_figure_names(result: AnalysisResult) -> list[str]:
+    """File names of :func:`response_figures`, in order, without drawing anything."""
+    response = result.response
+    if response is None:
+        return []
+    names = []
+    for r in response.responses:
+        slug = _slug(r.excitation.name)
+        names.append(f"response_{slug}_bode.png")
+        if r.excitation.is_unbalance:
+            names.append(f"response_{slug}_polar.png")
+        names.append(f"response_{slug}_orbits.png")
+        if r.blades:
+            names.append(f"response_{slug}_blades.png")
+    if response.crossings:
+        names.append("crossings.png")
+    if response.frf is not None:
+        names.append("frf.png")
+    return names
 
 
 def response_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
@@ -582,64 +792,76 @@ def response_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     (``crossings.png``); the frequency responses (``frf.png``).
     """
     response = result.response
+    names = iter(response_figure_names(result))
     for r, orbits in zip(response.responses, response.orbits, strict=True):
-        slug = _slug(r.excitation.name)
-        yield f"response_{slug}_bode.png", bode_diagram(r)[0]
+        yield next(names), bode_diagram(r)[0]
         if r.excitation.is_unbalance:  # one critical at a time: the rotordynamic polar plot
-            yield f"response_{slug}_polar.png", polar_diagram(r)
-        yield f"response_{slug}_orbits.png", orbit_diagram(orbits)
+            yield next(names), polar_diagram(r)
+        yield next(names), orbit_diagram(orbits)
         if r.blades:
-            yield f"response_{slug}_blades.png", blade_amplitude_diagram(
+            yield next(names), blade_amplitude_diagram(
                 r, resonances=result.resonances,
                 operating_range_rad_s=result.spec.analysis.operating_range_rad_s)
     if response.crossings:
-        yield "crossings.png", crossing_diagram(response.crossings)
+        yield next(names), crossing_diagram(response.crossings)
     if response.frf is not None:
-        yield "frf.png", frf_diagram(response.frf)
+        yield next(names), frf_diagram(response.frf)
 
 
 def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     """Every figure of the main job as ``(file name, axes)``, drawn one at a time."""
     an = result.spec.analysis
-    yield "campbell.png", campbell_diagram(
+    cap = getattr(an, "max_frequency_hz", None)
+    names = iter(figure_names(result))
+    yield next(names), campbell_diagram(
         result.reported, engine_orders=an.engine_orders, resonances=result.resonances,
         critical_speeds=result.critical_speeds, uncoupled=dict(result.uncoupled.items()),
-        operating_range_rad_s=an.operating_range_rad_s)
+        operating_range_rad_s=an.operating_range_rad_s, max_frequency_hz=cap)
     if result.critical_speed_map is not None:
-        yield "critical_speed_map.png", critical_speed_map_diagram(result.critical_speed_map)
-    for i, shape in enumerate(result.shapes):
-        yield f"shaft_line_{i + 1}.png", shaft_line_diagram(
+        yield next(names), critical_speed_map_diagram(result.critical_speed_map)
+    for shape in result.shapes:
+        yield next(names), shaft_line_diagram(
             [shape], title=f"deflected shaft line, mode {shape.mode} at {shape.speed_rad_s:g} "
             "rad/s")
     for case in result.stiffness_cases:
-        name = (f"stiffness_{case.speed_rad_s:g}rad_s_b{case.n_modes}"
-                f"{'' if case.coriolis else '_no_coriolis'}.png")
-        yield name, stiffness_case_diagram(case, ei_n_m2=result.spec.rotor.shaft.ei_n_m2)
+        yield next(names), stiffness_case_diagram(case, ei_n_m2=result.spec.rotor.shaft.ei_n_m2,
+                                                  max_frequency_hz=cap)
     if result.convergence:
-        yield "convergence_modes.png", convergence_diagram(result.convergence)
+        yield next(names), convergence_diagram(result.convergence, max_frequency_hz=cap)
     if result.strip_convergence is not None:
         geometric = [c for c in result.convergence if c.stiffening_source == "geometric_stiffness"]
-        yield "convergence_strips.png", strip_convergence_diagram(
-            result.strip_convergence, reference=geometric[0] if geometric else None)
+        yield next(names), strip_convergence_diagram(
+            result.strip_convergence, reference=geometric[0] if geometric else None,
+            max_frequency_hz=cap)
     if result.interference is not None:
-        for i, speed in enumerate(result.interference.speeds_rad_s):
-            yield f"interference_{float(speed):g}rad_s.png", interference_diagram(
-                result.interference, speed_index=i, engine_orders=an.engine_orders)
+        for i in range(len(result.interference.speeds_rad_s)):
+            yield next(names), interference_diagram(
+                result.interference, speed_index=i, engine_orders=an.engine_orders,
+                max_frequency_hz=cap)
     if result.response is not None:
         yield from response_figures(result)
 
 
-def save_main_job_figures(result: AnalysisResult, out_dir) -> list[Path]:
-    """Write :func:`main_job_figures` as PNG files (130 dpi) into ``out_dir``."""
+def save_main_job_figures(result: AnalysisResult, out_dir, *,
+                          progress: Callable[[int, int], None] | None = None) -> list[Path]:
+    """Write :func:`main_job_figures` as PNG files (130 dpi) into ``out_dir``.
+
+    ``progress(done, total)`` is called after each figure.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    total = len(figure_names(result))
     written = []
     for name, ax in main_job_figures(result):
         path = Path(out_dir) / name
-        ax.figure.savefig(path, dpi=130)
+        # zlib level 1: a third of the encoding time of the default level 6 for files
+        # about 15 % larger; the pixels are the same
+        ax.figure.savefig(path, dpi=130, pil_kwargs={"compress_level": 1})
         plt.close(ax.figure)
         written.append(path)
+        if progress is not None:
+            progress(len(written), total)
     return written

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -35,7 +36,11 @@ from .solve import (
 from .tracking import Batch, track
 
 if TYPE_CHECKING:
+    import pandas
+    import xarray
     from matplotlib.axes import Axes
+
+    from .character import EnergySplit
 
 __all__ = ["Sweep", "campbell", "stiffness_sweep", "modal_convergence", "ModalConvergence",
            "CriticalSpeedMap", "critical_speed_map"]
@@ -43,7 +48,8 @@ __all__ = ["Sweep", "campbell", "stiffness_sweep", "modal_convergence", "ModalCo
 
 def _readonly(*arrays):
     for a in arrays:
-        a.setflags(write=False)
+        if a is not None:
+            a.setflags(write=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,6 +77,9 @@ class Sweep:
         Tracked eigenvectors (displacement part, unit mass norm).
     frame : str
     coordinates : tuple of str
+    mass : (n_dof, n_dof) array or None
+        The mass matrix the vectors are normalized with (for the energy split of
+        :mod:`bladeshaft.character`; speed-independent in either frame).
     """
 
     parameter: np.ndarray
@@ -83,10 +92,12 @@ class Sweep:
     vectors: np.ndarray
     frame: str
     coordinates: tuple[str, ...]
+    mass: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         _readonly(self.parameter, self.speed_rad_s, self.frequency_hz, self.growth_rate_1_s,
-                  self.forward_fraction, self.growth_rate_tolerance_1_s, self.vectors)
+                  self.forward_fraction, self.growth_rate_tolerance_1_s, self.vectors,
+                  self.mass)
 
     @property
     def whirl(self) -> np.ndarray:
@@ -141,6 +152,41 @@ class Sweep:
                        growth_rate_tolerance_1_s=keep(self.growth_rate_tolerance_1_s),
                        vectors=self.vectors[:, :, cols].copy())
 
+    @cached_property
+    def energy_split(self) -> EnergySplit:
+        """Kinetic-energy shares of the shaft and of each disk pair, (K, n, G).
+
+        See :func:`bladeshaft.character.energy_split`; needs :attr:`mass`.
+        """
+        from .character import energy_split
+
+        if self.mass is None:
+            raise ModelError("this sweep carries no mass matrix: no energy split")
+        return energy_split(self.vectors, self.mass, self.coordinates)
+
+    @property
+    def shaft_share(self) -> np.ndarray:
+        """(K, n) share of the shaft coordinates in each mode's kinetic energy [-]."""
+        return self.energy_split.shaft_share
+
+    @cached_property
+    def label(self) -> np.ndarray:
+        """(K, n) what each mode is, e.g. ``"disk 2 FW"``, ``"shaft tilt BW"``.
+
+        From the energy split and the whirl (:func:`bladeshaft.character.mode_labels`).
+        """
+        from .character import mode_labels
+
+        out = mode_labels(self.energy_split, self.forward_fraction)
+        out.setflags(write=False)
+        return out
+
+    def curve_labels(self) -> list[str]:
+        """One label per tracked curve, the one it has at most of its points."""
+        from .character import curve_labels
+
+        return curve_labels(self.label)
+
     def ascending(self) -> np.ndarray:
         """(K, n) curve indexes sorted by ascending frequency at each sweep point."""
         return np.argsort(self.frequency_hz, axis=1, kind="stable")
@@ -165,6 +211,24 @@ class Sweep:
                        forward_fraction=rep(self.forward_fraction),
                        growth_rate_tolerance_1_s=rep(self.growth_rate_tolerance_1_s),
                        vectors=rep(self.vectors))
+
+    def to_xarray(self) -> xarray.Dataset:
+        """The sweep as an :class:`xarray.Dataset` (dims ``speed`` or ``stiffness``, ``mode``).
+
+        See :func:`bladeshaft.io.labelled.sweep_to_xarray`.
+        """
+        from .io.labelled import sweep_to_xarray
+
+        return sweep_to_xarray(self)
+
+    def to_dataframe(self) -> pandas.DataFrame:
+        """The sweep as a tidy :class:`pandas.DataFrame`, one row per point and curve.
+
+        See :func:`bladeshaft.io.labelled.sweep_to_dataframe`.
+        """
+        from .io.labelled import sweep_to_dataframe
+
+        return sweep_to_dataframe(self)
 
     def plot(self, **kwargs) -> Axes:
         """Draw the sweep (keywords pass on to the plotting function).
@@ -211,6 +275,7 @@ def _tracked_sweep(stack_of, parameter, parameter_name, speeds, mass, frame, coo
         vectors=tracked.vectors,
         frame=frame,
         coordinates=coordinates,
+        mass=np.array(mass, dtype=float),
     )
 
 

@@ -654,7 +654,9 @@ def _branch_point(pts, key, sigma, opts: _Options, shared: bool) -> np.ndarray |
     member of lower frequency maps to the member of lower frequency, and where the two
     frequencies are equal (to 1e-9 of the spectrum), the member of lower growth rate to
     the one of lower growth rate. Returns the assignment, or ``None`` for any other
-    ambiguity (which then stays unresolved, with a warning).
+    ambiguity (which then stays unresolved, with a warning). An interval whose ambiguous
+    modes are all members of a root repeated at both of its ends (a persistent
+    degeneracy) keeps its assignment: the curves are the same whichever member is which.
     """
     a, b = key
     la, lb = pts.get(a, "lam"), pts.get(b, "lam")
@@ -669,11 +671,23 @@ def _branch_point(pts, key, sigma, opts: _Options, shared: bool) -> np.ndarray |
     swap = d[:, None] + d[None, :] - q - q.T
     np.fill_diagonal(swap, np.inf)
     ambiguous = (d < opts.mac_min) | np.any(swap < opts.mac_margin, axis=1)
+    scale = max(float(np.max(np.abs(np.concatenate([la, lb])))), 1e-300)
+    tol = REPEATED_TOLERANCE * scale
+    # a root repeated at both ends over the whole interval (a persistent degeneracy, e.g.
+    # every pair at rest on an isotropic support): its members share one eigenvalue, so
+    # any assignment among them gives the same curves
+    repeated_a = np.abs(la[:, None] - la[None, :]) <= tol
+    repeated_b = np.abs(lb[sigma][:, None] - lb[sigma][None, :]) <= tol
+    degenerate = repeated_a & repeated_b
+    np.fill_diagonal(degenerate, False)
     same = 2.0 - 2.0 * np.maximum(sa, sb[np.ix_(sigma, sigma)]) < INDISTINCT
     np.fill_diagonal(same, False)
-    if not np.any(ambiguous) or not np.all(np.any(same, axis=1)[ambiguous]):
+    if not np.any(ambiguous):
         return None
-    scale = max(float(np.max(np.abs(np.concatenate([la, lb])))), 1e-300)
+    if np.all(np.any(degenerate, axis=1)[ambiguous]):
+        return sigma.copy()
+    if not np.all(np.any(same, axis=1)[ambiguous]):
+        return None
 
     def order(lam, idx):
         return sorted(idx, key=lambda j: (round(lam[j].imag / scale, 9), lam[j].real))

@@ -43,9 +43,9 @@ from bladeshaft.errors import ModelError, SolverError
 from .cyclic import (
     CyclicSector,
     FullAnnulus,
-    cyclic_sector,
     expand_nd1_pairs,
     full_annulus,
+    parametric_sector,
     solve_harmonic,
 )
 from .geometry import BladedDiskParams, SectorMesh, _blade_map, refine_grid, sector_mesh
@@ -178,7 +178,7 @@ def strip_breakdowns(params: BladedDiskParams, counts) -> list[dict]:
     if params.blade is None:
         raise ModelError("a strip breakdown needs blades")
     smesh = sector_mesh(params)
-    sector = cyclic_sector(smesh)
+    sector = parametric_sector(params)
     annulus = full_annulus(sector)
     return [coarse_blade_strips(smesh, sector, annulus, r, t) for r, t in counts]
 
@@ -190,6 +190,7 @@ def build_disk(
     geometric_stiffness: bool = True,
     lumping: str = "row_sum",
     strip_layers: str = "all",
+    progress=None,
 ) -> dict:
     """Build the FE bladed disk and return the core's modal input (module docstring).
 
@@ -206,6 +207,9 @@ def build_disk(
     strip_layers
         ``"all"`` (default) or ``"mid_surface"``: which through-thickness point layers
         of the blades carry strips (:func:`blade_strips`).
+    progress : callable, optional
+        ``progress(done, total)`` after each stage of the build (assembly, annulus,
+        sector eigensolve, expansion, prestress, strips).
 
     Returns
     -------
@@ -214,11 +218,26 @@ def build_disk(
     """
     if not isinstance(params, BladedDiskParams):
         raise ModelError(f"params must be a BladedDiskParams; got {type(params).__name__}")
+    total = 4 + int(geometric_stiffness) + int(params.blade is not None)
+    done = 0
+    if progress is not None:
+        progress(done, total)
+
+    def step():
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(done, total)
+
     smesh = sector_mesh(params)
-    sector = cyclic_sector(smesh)
+    sector = parametric_sector(params)
+    step()
     annulus = full_annulus(sector, lumping=lumping)
+    step()
     modes = solve_harmonic(sector, 1, n_modes)
+    step()
     pairs = expand_nd1_pairs(sector, annulus, modes)
+    step()
     m = annulus.scalar_mass.tocsr()
     m.sort_indices()
     out = {
@@ -234,10 +253,12 @@ def build_disk(
     if geometric_stiffness:
         _, _, k_sigma = sector_prestress(sector)
         out["geometric_stiffness"] = modal_geometric_stiffness(annulus, k_sigma, pairs)
+        step()
     if params.blade is not None:
         out["radial_strips"], out["tangential_strips"] = blade_strips(
             smesh, sector, annulus, strip_layers
         )
+        step()
     return out
 
 
@@ -260,7 +281,7 @@ def nodal_diameter_frequencies(
     dict
         ``{k: (n_modes,) frequencies in Hz}``, in the order given.
     """
-    sector = cyclic_sector(sector_mesh(params))
+    sector = parametric_sector(params)
     if nodal_diameters is None:
         nodal_diameters = range(params.n_blades // 2 + 1)
     return {

@@ -22,12 +22,15 @@
 
     [analysis]
     speeds_rad_s = [0.0, 100.0, 200.0]   # or {start = 0.0, stop = 600.0, num = 61}
+                                # or speeds_rpm = [...] (exactly one of the two; so for
+                                # every speed list and range below: *_rad_s or *_rpm)
     frame = "fixed"             # or "rotating" (rigid shaft only)
     coriolis = true
     centrifugal_stiffening = true
     stiffening_source = "auto"  # "auto" | "strips" | "geometric_stiffness" | "none"
     engine_orders = 6           # resonances with k * Omega for k = 1..6 (or a list)
     operating_range_rad_s = [300.0, 500.0]   # optional: shaded, resonances in it flagged
+    max_frequency_hz = 400.0    # optional: top of the frequency axis of every figure
 
     [stiffness_sweep]           # optional: frequencies against shaft stiffness
     speeds_rad_s = [0.0, 400.0]
@@ -44,6 +47,11 @@
     [interference]              # optional, FE disks: ZZENF diagram of every nodal diameter
     speeds_rad_s = [0.0, 400.0] # rotating frame, hub clamped, prestress, no Coriolis
     n_modes = 4                 # mode families per nodal diameter
+
+    [mode_shapes]               # optional: coupled mode shapes for ParaView (VTU, PVD)
+    speeds_rad_s = [400.0]      # speeds of the Campbell sweep (analysis.speeds_*)
+    modes = [1, 2, 3]           # tracked curves (the "mode" of campbell.csv and figures)
+    frames = 24                 # frames per whirl period of the animation (0: none)
 
 A whole rotor (a shaft of stations on bearings carrying several disks) replaces ``[disk]``
 by ``[[disk]]`` tables and adds ``[[bearing]]`` tables::
@@ -146,11 +154,12 @@ from ..shaft import (
     RigidDisk,
     load_shaft_npz,
 )
+from .cache import ArrayCache
 from .disk_npz import load_disk_npz
 from .generated_disk import generated_disk
 
-__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec", "ResponseSpec",
-           "FrfSpec", "ModelFile", "load_model"]
+__all__ = ["Analysis", "StiffnessSweepSpec", "ConvergenceSpec", "InterferenceSpec",
+           "ModeShapesSpec", "ResponseSpec", "FrfSpec", "ModelFile", "load_model"]
 
 _SECTIONS = {
     "disk": {"modes", "damping_ratio", "n_modes", "cyclic_tolerance", "import"},
@@ -159,20 +168,27 @@ _SECTIONS = {
               "outer_diameter_m", "inner_diameter_m", "youngs_modulus_pa", "shear_modulus_pa",
               "density_kg_m3", "shear", "rayleigh_damping"},
     "bearing": {"station", *COEFFICIENTS, "speeds_rad_s", "clamped"},
-    "analysis": {"speeds_rad_s", "frame", "coriolis", "centrifugal_stiffening",
-                 "stiffening_source", "engine_orders", "operating_range_rad_s", "n_modes"},
-    "stiffness_sweep": {"speeds_rad_s", "scale", "n_modes", "coriolis"},
-    "convergence": {"speed_rad_s", "strips"},
-    "interference": {"speeds_rad_s", "n_modes"},
+    "analysis": {"speeds_rad_s", "speeds_rpm", "frame", "coriolis", "centrifugal_stiffening",
+                 "stiffening_source", "engine_orders", "operating_range_rad_s",
+                 "operating_range_rpm", "max_frequency_hz", "n_modes"},
+    "stiffness_sweep": {"speeds_rad_s", "speeds_rpm", "scale", "n_modes", "coriolis"},
+    "convergence": {"speed_rad_s", "speed_rpm", "strips"},
+    "interference": {"speeds_rad_s", "speeds_rpm", "n_modes"},
+    "mode_shapes": {"speeds_rad_s", "speeds_rpm", "modes", "frames"},
     "unbalance": {"station", "magnitude_kg_m", "phase_rad"},
     "harmonic_load": {"station", "direction", "force_n", "moment_n_m", "phase_rad", "order",
                       "frequency_hz"},
-    "response": {"speeds_rad_s", "stations", "orbit_speeds_rad_s", "reference_station",
-                 "truncation"},
-    "frf": {"speeds_rad_s", "frequencies_hz", "input_station", "input", "stations"},
+    "response": {"speeds_rad_s", "speeds_rpm", "stations", "orbit_speeds_rad_s",
+                 "orbit_speeds_rpm", "reference_station", "truncation"},
+    "frf": {"speeds_rad_s", "speeds_rpm", "frequencies_hz", "input_station", "input",
+            "stations"},
 }
 _ARRAY_SECTIONS = ("disk", "bearing", "unbalance", "harmonic_load")  # [[...]] tables
 _RAYLEIGH_KEYS = {"alpha_1_s", "beta_s", "frame"}
+RAD_S_PER_RPM = np.pi / 30.0
+"""1 rpm in rad/s: ``*_rpm`` keys are converted with it on reading."""
+MAX_FRAMES = 360
+"""Most frames per whirl period of a mode-shape animation."""
 _REQUIRED_SECTIONS = ("shaft", "analysis")  # and [disk] for the single-station kinds
 STATION_SHAFT_KINDS = ("beam", "matrices")
 """``shaft.kind`` of a whole rotor (a shaft of stations, with [[bearing]] and [[disk]])."""
@@ -180,7 +196,7 @@ _BEAM_KEYS = {"kind", "positions_m", "outer_diameter_m", "inner_diameter_m",
               "youngs_modulus_pa", "shear_modulus_pa", "density_kg_m3", "shear",
               "rayleigh_damping"}
 _RIGID_DISK_KEYS = {"station", "mass", "polar_inertia", "diametral_inertia"}
-_SINGLE_DISK_ONLY = ("stiffness_sweep", "convergence", "interference")
+_SINGLE_DISK_ONLY = ("stiffness_sweep", "convergence", "interference", "mode_shapes")
 _SHAFT_INERTIA = ("mass_kg", "diametral_inertia_kg_m2", "polar_inertia_kg_m2")
 _SHAFT_KEYS = {"cantilever": {"kind", "EI", "length", "damping", "rayleigh_damping",
                               *_SHAFT_INERTIA},
@@ -200,6 +216,7 @@ class Analysis:
     engine_orders: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     operating_range_rad_s: tuple[float, float] | None = None
     n_modes: int | None = None
+    max_frequency_hz: float | None = None
 
     @property
     def assembly_options(self) -> dict:
@@ -233,6 +250,25 @@ class InterferenceSpec:
 
     speeds_rad_s: tuple[float, ...]
     n_modes: int
+
+
+@dataclass(frozen=True)
+class ModeShapesSpec:
+    """The ``[mode_shapes]`` section: coupled mode shapes written for ParaView.
+
+    Attributes
+    ----------
+    speeds_rad_s : tuple of float
+        Speeds of the Campbell sweep at which the modes are written [rad/s].
+    modes : tuple of int
+        Tracked-curve numbers (1-based, the ``mode`` of ``campbell.csv``).
+    frames : int
+        Frames of the animation over one whirl period (0: the complex mode only).
+    """
+
+    speeds_rad_s: tuple[float, ...]
+    modes: tuple[int, ...]
+    frames: int = 24
 
 
 @dataclass(frozen=True, eq=False)
@@ -287,6 +323,8 @@ class ModelFile:
     convergence: ConvergenceSpec | None = None
     interference: InterferenceSpec | None = None
     fe_params: object | None = None  # bladeshaft.fe.BladedDiskParams of a generated disk
+    mode_shapes: ModeShapesSpec | None = None
+    fe_cache: object | None = None  # bladeshaft.io.cache.ArrayCache of its FE products
     excitations: tuple[Excitation, ...] = ()
     response: ResponseSpec | None = None
     frf: FrfSpec | None = None
@@ -328,6 +366,20 @@ def _values(value, name: str, *, log: bool) -> np.ndarray:
     return np.array([as_float(v, name=f"{name}[{i}]") for i, v in enumerate(value)])
 
 
+def _speeds(table: dict, section: str, *, key: str = "speeds", required: bool = True):
+    """``KEY_rad_s`` or ``KEY_rpm`` (exactly one) of ``table`` in rad/s, or ``None``."""
+    rad, rpm = f"{key}_rad_s", f"{key}_rpm"
+    given = [k for k in (rad, rpm) if k in table]
+    if len(given) == 2:
+        raise ModelError(f"give {section}.{rad} or {section}.{rpm}, not both")
+    if not given:
+        if required:
+            raise ModelError(f"{section}.{rad} (or {section}.{rpm}) is required")
+        return None
+    values = _values(table[given[0]], f"{section}.{given[0]}", log=False)
+    return values * RAD_S_PER_RPM if given[0] == rpm else values
+
+
 def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> tuple[int, ...]:
     if not isinstance(value, list):
         raise ModelError(f"{name} must be a list of integers; got {value!r}")
@@ -337,7 +389,7 @@ def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> 
 
 # -- one parser per table ----------------------------------------------------------------
 def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
-          cache_dir: Path | None) -> tuple[BladedDisk, object | None]:
+          cache_dir: Path | None, progress=None) -> tuple[BladedDisk, object | None]:
     """``[disk]``: a disk.npz file, or the built-in FE generator (with its sub-tables)."""
     if not isinstance(table, dict):
         raise ModelError("[disk] must be a table")
@@ -352,7 +404,7 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
             raise ModelError(f"disk.generator must be 'fe'; got {table['generator']!r}")
         if "modes" in table:
             raise ModelError("give either disk.modes (a file) or disk.generator, not both")
-        return generated_disk(table, log=log, cache_dir=cache_dir, **options)
+        return generated_disk(table, log=log, cache_dir=cache_dir, progress=progress, **options)
     _check_keys(table, "disk")
     if not isinstance(table.get("modes"), str):
         raise ModelError("disk.modes must name the disk modes file (.npz, or an ANSYS cyclic "
@@ -419,24 +471,30 @@ def _engine_orders(value) -> tuple[int, ...]:
                                  maximum=MAX_ENGINE_ORDERS) + 1))
 
 
-def _operating_range(value) -> tuple[float, float] | None:
-    if value is None:
+def _operating_range(table: dict) -> tuple[float, float] | None:
+    keys = [k for k in ("operating_range_rad_s", "operating_range_rpm") if k in table]
+    if not keys:
         return None
+    if len(keys) == 2:
+        raise ModelError("give analysis.operating_range_rad_s or analysis.operating_range_rpm, "
+                         "not both")
+    key, value = keys[0], table[keys[0]]
     if not isinstance(value, list) or len(value) != 2:
-        raise ModelError(f"analysis.operating_range_rad_s must be [low, high]; got {value!r}")
-    low, high = (as_float(v, name="analysis.operating_range_rad_s", nonnegative=True)
-                 for v in value)
+        raise ModelError(f"analysis.{key} must be [low, high]; got {value!r}")
+    low, high = (as_float(v, name=f"analysis.{key}", nonnegative=True) for v in value)
     if not low < high:
-        raise ModelError(f"analysis.operating_range_rad_s must be [low, high] with "
-                         f"0 <= low < high; got {value!r}")
+        raise ModelError(f"analysis.{key} must be [low, high] with 0 <= low < high; got "
+                         f"{value!r}")
+    if key.endswith("_rpm"):
+        low, high = low * RAD_S_PER_RPM, high * RAD_S_PER_RPM
     return low, high
 
 
 def _analysis(table, rotor: Rotor) -> Analysis:
     """``[analysis]``: the Campbell sweep, the physics switches and the resonances."""
+    cap = table.get("max_frequency_hz")
     analysis = Analysis(
-        speeds_rad_s=_values(_required(table, "speeds_rad_s", "analysis"),
-                             "analysis.speeds_rad_s", log=False),
+        speeds_rad_s=_speeds(table, "analysis"),
         frame=as_choice(table.get("frame", "fixed"), name="analysis.frame", choices=FRAMES),
         coriolis=as_bool(table.get("coriolis", True), name="analysis.coriolis"),
         centrifugal_stiffening=as_bool(table.get("centrifugal_stiffening", True),
@@ -445,7 +503,9 @@ def _analysis(table, rotor: Rotor) -> Analysis:
                                     name="analysis.stiffening_source",
                                     choices=STIFFENING_SOURCES),
         engine_orders=_engine_orders(table.get("engine_orders", 6)),
-        operating_range_rad_s=_operating_range(table.get("operating_range_rad_s")),
+        operating_range_rad_s=_operating_range(table),
+        max_frequency_hz=None if cap is None else as_float(cap, name="analysis.max_frequency_hz",
+                                                           positive=True),
         n_modes=(None if "n_modes" not in table else
                  as_int(table["n_modes"], name="analysis.n_modes", minimum=1)),
     )
@@ -459,8 +519,7 @@ def _stiffness_sweep(table, rotor: Rotor, analysis: Analysis) -> StiffnessSweepS
     if rotor.shaft.is_rigid:
         raise ModelError("[stiffness_sweep] needs a flexible shaft (kind 'cantilever' or "
                          "'matrix')")
-    speeds = _values(_required(table, "speeds_rad_s", "stiffness_sweep"),
-                     "stiffness_sweep.speeds_rad_s", log=False)
+    speeds = _speeds(table, "stiffness_sweep")
     scale = _values(_required(table, "scale", "stiffness_sweep"), "stiffness_sweep.scale",
                     log=True)
     if np.any(scale <= 0):
@@ -479,8 +538,12 @@ def _convergence(table, rotor: Rotor, fe_params) -> ConvergenceSpec:
     """``[convergence]``: rotating frequencies against pairs kept, and strip breakdowns."""
     if rotor.disk.n_modes == 0:
         raise ModelError("[convergence] needs a disk with modes")
-    speed = as_float(_required(table, "speed_rad_s", "convergence"),
-                     name="convergence.speed_rad_s", nonnegative=True)
+    keys = [k for k in ("speed_rad_s", "speed_rpm") if k in table]
+    if len(keys) != 1:
+        raise ModelError("give convergence.speed_rad_s or convergence.speed_rpm (exactly one)")
+    speed = as_float(table[keys[0]], name=f"convergence.{keys[0]}", nonnegative=True)
+    if keys[0] == "speed_rpm":
+        speed *= RAD_S_PER_RPM
     strips = table.get("strips", [])
     if not isinstance(strips, list) or not all(isinstance(c, list) and len(c) == 2
                                                for c in strips):
@@ -499,8 +562,7 @@ def _interference(table, fe_params) -> InterferenceSpec:
     if fe_params is None:
         raise ModelError("[interference] needs the built-in FE disk (disk.generator = "
                          "'fe'): it solves every nodal diameter, not only ND = 1")
-    speeds = _values(_required(table, "speeds_rad_s", "interference"),
-                     "interference.speeds_rad_s", log=False)
+    speeds = _speeds(table, "interference")
     n = as_int(table.get("n_modes", 4), name="interference.n_modes", minimum=1)
     return InterferenceSpec(tuple(float(v) for v in speeds), n)
 
@@ -615,7 +677,8 @@ def _station_disk_table(table: dict, label: str, n_stations: int) -> tuple[int, 
     return station, "modes"
 
 
-def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path | None):
+def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path | None,
+                   progress=None):
     """``[[disk]]``: every table checked first, then the disks built (FE ones last)."""
     tables = _array_of_tables(tables, "disk")
     kinds = [_station_disk_table(t, f"[[disk]] #{i + 1}", n_stations)
@@ -633,7 +696,7 @@ def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path
                 params.append(None)
                 continue
             rest = {k: v for k, v in table.items() if k != "station"}
-            disk, fe_params = _disk(rest, base_dir, log, cache_dir)
+            disk, fe_params = _disk(rest, base_dir, log, cache_dir, progress)
             disks.append(MountedDisk(station, disk))
             params.append(fe_params)
         except ModelError as exc:
@@ -718,13 +781,11 @@ def _response(table: dict, rotor: Rotor, analysis: Analysis) -> ResponseSpec:
                              "kinds (the reference load acts at the hub)")
         reference = as_int(table["reference_station"], name="response.reference_station",
                            minimum=0, maximum=rotor.n_stations - 1)
-    speeds = analysis.speeds_rad_s
-    if "speeds_rad_s" in table:
-        speeds = _values(table["speeds_rad_s"], "response.speeds_rad_s", log=False)
-    orbits = ()
-    if "orbit_speeds_rad_s" in table:
-        orbits = tuple(float(v) for v in _values(table["orbit_speeds_rad_s"],
-                                                 "response.orbit_speeds_rad_s", log=False))
+    speeds = _speeds(table, "response", required=False)
+    if speeds is None:
+        speeds = analysis.speeds_rad_s
+    orbit = _speeds(table, "response", key="orbit_speeds", required=False)
+    orbits = () if orbit is None else tuple(float(v) for v in orbit)
     for name, values in (("response.speeds_rad_s", speeds),
                          ("response.orbit_speeds_rad_s", np.array(orbits))):
         if np.any(values < 0):
@@ -752,7 +813,7 @@ def _frf(table: dict, rotor: Rotor, response: ResponseSpec | None) -> FrfSpec:
             raise ModelError("frf.input_station is required (a 0-based station index)")
         station = as_int(table["input_station"], name="frf.input_station", minimum=0,
                          maximum=rotor.n_stations - 1)
-    speeds = _values(_required(table, "speeds_rad_s", "frf"), "frf.speeds_rad_s", log=False)
+    speeds = _speeds(table, "frf")
     freqs = _values(_required(table, "frequencies_hz", "frf"), "frf.frequencies_hz", log=False)
     for name, values in (("frf.speeds_rad_s", speeds), ("frf.frequencies_hz", freqs)):
         if np.any(values < 0):
@@ -811,8 +872,36 @@ def _check_tables_cover(rotor: Rotor, speeds: np.ndarray, name: str) -> None:
                              f"{b.speeds_rad_s[-1]:g} rad/s); extend the table")
 
 
+def _mode_shapes(table, rotor: Rotor, analysis: Analysis) -> ModeShapesSpec:
+    """``[mode_shapes]``: coupled modes at speeds of the Campbell sweep, for ParaView."""
+    speeds = _speeds(table, "mode_shapes")
+    campbell_speeds = analysis.speeds_rad_s
+    tolerance = 1e-9 * max(float(np.max(np.abs(campbell_speeds))), 1.0)
+    picked = []
+    for i, speed in enumerate(speeds):
+        distance = np.abs(campbell_speeds - speed)
+        k = int(np.argmin(distance))
+        if distance[k] > tolerance:
+            near = np.sort(campbell_speeds[np.argsort(distance)[:2]])
+            raise ModelError(f"mode_shapes speed {i + 1} ({speed:g} rad/s) is not a speed of "
+                             "the Campbell sweep (analysis.speeds_*); the nearest are "
+                             f"{', '.join(f'{v:g}' for v in near)} rad/s")
+        picked.append(float(campbell_speeds[k]))
+    n_curves = 2 * rotor.disk.n_modes + (0 if rotor.shaft.is_rigid else 4)
+    if "modes" not in table:
+        raise ModelError(f"mode_shapes.modes is required: a list of tracked-curve numbers "
+                         f"1 ... {n_curves}")
+    modes = _int_list(table["modes"], "mode_shapes.modes", minimum=1, maximum=n_curves)
+    if not modes:
+        raise ModelError("mode_shapes.modes must list at least one mode")
+    frames = as_int(table.get("frames", 24), name="mode_shapes.frames", minimum=0,
+                    maximum=MAX_FRAMES)
+    return ModeShapesSpec(tuple(dict.fromkeys(picked)), tuple(dict.fromkeys(modes)), frames)
+
+
 def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
-               cache_dir: str | Path | None = None) -> ModelFile:
+               cache_dir: str | Path | None = None,
+               progress: Callable[[int, int], None] | None = None) -> ModelFile:
     """Read and validate a TOML model file.
 
     Parameters
@@ -824,6 +913,8 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
     cache_dir : str or Path, optional
         Folder of the FE disk cache (default :func:`bladeshaft.io.cache.default_cache_dir`:
         ``$BLADESHAFT_CACHE_DIR``, else the user cache folder).
+    progress : callable, optional
+        ``progress(done, total)`` through the stages of an FE disk build.
 
     Raises
     ------
@@ -846,6 +937,36 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         raise ModelError(f"{path}: invalid TOML ({exc})") from None
     except RecursionError:
         raise ModelError(f"{path}: nested too deeply to be a model file") from None
+    return model_from_mapping(doc, path=path, log=log, cache_dir=cache_dir, progress=progress)
+
+
+def model_from_mapping(doc: dict, *, path: str | Path,
+                       log: Callable[[str], None] | None = None,
+                       cache_dir: str | Path | None = None,
+                       progress: Callable[[int, int], None] | None = None) -> ModelFile:
+    """Validate an already parsed model file (the dict ``tomllib`` gives).
+
+    The entry point for a model changed in memory (a study case): the same parsers and
+    checks as :func:`load_model`, file names inside resolved against ``path``'s folder.
+
+    Parameters
+    ----------
+    doc : dict
+        The TOML document.
+    path : str or Path
+        The model file it stands for (named in messages, and the base of relative file
+        names; it need not exist).
+    log, cache_dir, progress
+        As in :func:`load_model`.
+
+    Raises
+    ------
+    ModelError
+        With the offending key named, for any missing, unknown or invalid entry.
+    """
+    path = Path(path)
+    if not isinstance(doc, dict):
+        raise ModelError(f"{path}: a model must be a table of sections")
     unknown = sorted(set(doc) - set(_SECTIONS))
     if unknown:
         raise ModelError(f"{path}: unknown section(s) {unknown}; allowed: {sorted(_SECTIONS)}")
@@ -869,7 +990,7 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         damping = _rayleigh(doc["shaft"])
         bearings = _bearings(doc.get("bearing", []), shaft.n_stations)
         disks, disk_params = _station_disks(doc.get("disk", []), shaft.n_stations, path.parent,
-                                            log, cache)
+                                            log, cache, progress)
         rotor = Rotor(shaft=shaft, bearings=bearings, disks=disks, shaft_damping=damping)
         fe_params = None
     else:
@@ -884,7 +1005,7 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
                              "single-station kinds carry one [disk] table")
         shaft = _shaft(doc["shaft"])
         damping = _rayleigh(doc["shaft"])
-        disk, fe_params = _disk(doc["disk"], path.parent, log, cache)
+        disk, fe_params = _disk(doc["disk"], path.parent, log, cache, progress)
         rotor = Rotor(disk, shaft, shaft_damping=damping)
         disk_params = (fe_params,)
     analysis = _analysis(doc["analysis"], rotor)
@@ -908,6 +1029,10 @@ def load_model(path: str | Path, *, log: Callable[[str], None] | None = None,
         interference=(_interference(doc["interference"], fe_params)
                       if "interference" in doc else None),
         fe_params=fe_params,
+        mode_shapes=(_mode_shapes(doc["mode_shapes"], rotor, analysis)
+                     if "mode_shapes" in doc else None),
+        fe_cache=(ArrayCache(cache_dir) if fe_params is not None
+                  and as_bool(doc["disk"].get("cache", True), name="disk.cache") else None),
         excitations=excitations,
         response=response,
         frf=frf,

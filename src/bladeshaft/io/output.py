@@ -19,12 +19,25 @@ from pathlib import Path
 
 from ..errors import BladeshaftError
 
-__all__ = ["OUTPUT_PATTERNS", "OutputError", "OutputFolder"]
+__all__ = ["OUTPUT_FOLDERS", "OUTPUT_PATTERNS", "OutputError", "OutputFolder"]
 
 OUTPUT_PATTERNS = ("results.json", "resonances.csv", "*.png", "*.csv", "*.json", "*.nc",
                    "*.html", "*.vtu", "*.pvd")
 """Names of the files bladeshaft writes into an output folder: ``--overwrite`` replaces a
 folder holding only such files, and refuses one holding anything else."""
+
+OUTPUT_FOLDERS = ("mode_shapes",)
+"""Sub-folders bladeshaft writes (one level, files of :data:`OUTPUT_PATTERNS` only)."""
+
+
+def _ours(path: Path, *, top: bool = True) -> bool:
+    """Whether ``path`` is a file (or, at the top, a sub-folder) bladeshaft writes."""
+    if path.is_dir():
+        if path.is_symlink():  # never recurse through a link
+            return False
+        return top and path.name in OUTPUT_FOLDERS and all(_ours(p, top=False)
+                                                           for p in path.iterdir())
+    return any(fnmatch.fnmatch(path.name, pat) for pat in OUTPUT_PATTERNS)
 
 
 class OutputError(BladeshaftError, OSError):
@@ -35,6 +48,29 @@ try:  # POSIX advisory locks vanish with the process that holds them, even on SI
     import fcntl
 except ImportError:  # pragma: no cover - not POSIX
     fcntl = None
+
+
+def lock_beside(target: Path, who: str):
+    """An exclusive lock on ``.NAME.lock`` beside ``target``: the open file holding it.
+
+    A POSIX advisory lock, released when the file is closed or the process dies (even by
+    SIGKILL), so a killed run never leaves the folder locked. Raises :class:`OutputError`
+    naming ``who`` holds it when another process does.
+    """
+    target = Path(target)
+    lock_path = target.absolute().parent / f".{target.name}.lock"
+    try:
+        handle = open(lock_path, "a")  # noqa: SIM115 (held by the caller)
+    except OSError as exc:
+        raise OutputError(f"cannot write beside {target} ({exc.strerror or exc})") from None
+    try:
+        if fcntl is not None:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.close()
+        raise OutputError(f"another {who} is writing {target} (lock {lock_path}); wait for "
+                          "it or choose another --out") from None
+    return handle
 
 
 class OutputFolder:
@@ -75,9 +111,7 @@ class OutputFolder:
                 first = sorted(p.name for p in target.iterdir())[0]
                 raise OutputError(f"{target / first} exists; choose another --out or pass "
                                   "--overwrite")
-            foreign = [p.name for p in sorted(target.iterdir())
-                       if p.is_dir() or not any(fnmatch.fnmatch(p.name, pat)
-                                                for pat in OUTPUT_PATTERNS)]
+            foreign = [p.name for p in sorted(target.iterdir()) if not _ours(p)]
             if foreign:
                 raise OutputError(f"{target} holds files bladeshaft did not write "
                                   f"({', '.join(foreign[:3])}); --overwrite replaces a "
@@ -100,18 +134,7 @@ class OutputFolder:
     def __enter__(self) -> OutputFolder:
         parent = self._parent()
         name = self.target.name
-        lock_path = parent / f".{name}.lock"
-        try:
-            self._lock = open(lock_path, "a")  # noqa: SIM115 (held until __exit__)
-            if fcntl is not None:
-                fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._lock.close()
-            self._lock = None
-            raise OutputError(f"another bladeshaft run is writing {self.target} (lock "
-                              f"{lock_path}); wait for it or choose another --out") from None
-        except OSError as exc:
-            raise OutputError(f"cannot write into {parent} ({exc.strerror or exc})") from None
+        self._lock = lock_beside(self.target, "bladeshaft run")
         self.check()  # again, under the lock: the folder may have changed meanwhile
         self.path = Path(tempfile.mkdtemp(prefix=f".{name}.partial-", dir=parent))
         return self
