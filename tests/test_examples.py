@@ -220,3 +220,22 @@ def test_readme_whole_rotor_snippet_runs(capsys, monkeypatch):
     exec(compile(snippet, "README.md", "exec"), {})
     lines = capsys.readouterr().out.splitlines()
     assert lines and all(line.split()[1] in ("forward", "backward") for line in lines)
+
+
+def test_readme_response_snippet_runs(capsys, monkeypatch):
+    """The README's forced-response Python example, as written (from the repository root)."""
+    import re
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    readme = (EXAMPLES.parent / "README.md").read_text()
+    snippet = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S)
+                   if "unbalance_response" in b)
+    monkeypatch.chdir(EXAMPLES.parent)
+    exec(compile(snippet, "README.md", "exec"), {})
+    plt.close("all")
+    speed, tip = (float(v) for v in capsys.readouterr().out.split())
+    assert 0.0 < speed <= 600.0 and tip > 0.0

@@ -319,3 +319,35 @@ def test_single_station_job_runs(folder):
     doc = json.loads((out / "response.json").read_text())
     assert doc["stations"] == [0] and np.shape(doc["u_amplitude_m"]) == (16, 1)
     assert result.response.responses[0].blades[0].index == 0
+
+
+def test_response_figures_follow_the_figure_conventions(job):
+    """Units on the axes, no (colour, line style) pair twice, the legend outside the data,
+    the names of ``figure_names`` in the order drawn."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_hex
+
+    from bladeshaft.plot import figure_names, response_figure_names, response_figures
+
+    result, _, _ = job
+    names = response_figure_names(result)
+    assert figure_names(result)[-len(names):] == names
+    drawn = list(response_figures(result))
+    assert [n for n, _ in drawn] == names
+    for name, ax in drawn:
+        ax.figure.canvas.draw()
+        xlabels = [a.get_xlabel() for a in ax.figure.axes]  # a Bode diagram: the phase axes
+        assert any("[" in x and "]" in x for x in xlabels), name
+        if name != "crossings.png":
+            assert "[" in ax.get_ylabel(), name
+        keys = [(to_hex(line.get_color()), str(line.get_linestyle()))
+                for line in ax.get_lines() if line.get_linestyle() not in ("None", "")]
+        assert len(keys) == len(set(keys)), (name, keys)
+        legend = ax.get_legend()
+        renderer = ax.figure.canvas.get_renderer()
+        assert legend is not None and not legend.get_window_extent(renderer).overlaps(
+            ax.get_window_extent(renderer)), name
+    plt.close("all")

@@ -49,6 +49,7 @@ __all__ = ["campbell_diagram", "stiffness_diagram", "convergence_diagram", "inte
            "figure_names"]
 
 RPM_PER_RAD_S = 30.0 / np.pi
+_UM = 1e6  # m to µm: orbits and polar plots are drawn in micrometres
 _UNCOUPLED_LW = 0.9
 _CURVE_LW = 1.6
 
@@ -600,7 +601,7 @@ def polar_diagram(response: ForcedResponse, *, station: int | None = None, ax=No
                   labels: int = 8, title: str | None = None):
     """Polar (Nyquist) plot: the complex amplitudes ``U`` and ``V`` of one station over speed.
 
-    ``Re`` against ``Im`` [m], ``U`` solid, ``V`` dashed, about ``labels`` speeds [rad/s]
+    ``Re`` against ``Im`` [µm], ``U`` solid, ``V`` dashed, about ``labels`` speeds [rad/s]
     annotated along ``U`` (spread along the curve); the station defaults to the one with
     the largest orbit.
     """
@@ -613,19 +614,21 @@ def polar_diagram(response: ForcedResponse, *, station: int | None = None, ax=No
     speed = response.speed_rad_s
     colour, solid, dashed = curve_style(0)
     for k, (name, ls) in enumerate((("U", solid), ("V", dashed))):
-        x = response.amplitude[:, j, k]
+        x = response.amplitude[:, j, k] * _UM
         ax.plot(x.real, x.imag, ls=ls, color=colour, lw=1.4, marker=".", ms=3,
                 label=f"{name} (station {int(response.stations[j])})")
-    u = response.amplitude[:, j, 0]
+    u = response.amplitude[:, j, 0] * _UM
     arc = np.r_[0.0, np.cumsum(np.abs(np.diff(u)))]
     if arc[-1] > 0:
         picks = np.unique(np.searchsorted(arc, np.linspace(0.0, arc[-1], max(labels, 2))))
+        big = 0.05 * np.max(np.abs(u))  # no labels piled up at the origin
         for i in np.minimum(picks, speed.size - 1):
-            ax.annotate(f"{speed[i]:g}", (u[i].real, u[i].imag), fontsize=7, alpha=0.8,
-                        xytext=(3, 3), textcoords="offset points")
+            if abs(u[i]) >= big:
+                ax.annotate(f"{speed[i]:g}", (u[i].real, u[i].imag), fontsize=7, alpha=0.8,
+                            xytext=(3, 3), textcoords="offset points")
     ax.plot([0.0], [0.0], ls="none", marker="+", ms=8, color="k", label="origin")
     ax.set_aspect("equal", adjustable="datalim")
-    return _finish(ax, _labelled(ax), xlabel="real part [m]", ylabel="imaginary part [m]",
+    return _finish(ax, _labelled(ax), xlabel="real part [µm]", ylabel="imaginary part [µm]",
                    title=title or f"polar plot: {_excitation_label(response)}; labels: spin "
                    "speed [rad/s]")
 
@@ -634,8 +637,8 @@ def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = 
                   title: str | None = None):
     """Orbits ``(Re(U e^{iwt}), Re(V e^{iwt}))`` of the stations at each speed of ``response``.
 
-    One colour per station, one line style per speed; a dot marks ``t = 0`` and an arrow the
-    sense of the whirl.
+    In µm; one colour per station, one line style per speed; a dot marks ``t = 0`` and an
+    arrow the sense of the whirl.
     """
     ax = _axes(ax)
     theta = np.linspace(0.0, 2.0 * np.pi, 181)
@@ -644,7 +647,7 @@ def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = 
         for c, j in enumerate(chosen):
             colour, solid, dashed = curve_style(c + len(CURVE_COLOURS) * (k // 2))
             ls = solid if k % 2 == 0 else dashed
-            u, v = response.amplitude[k, j, 0], response.amplitude[k, j, 1]
+            u, v = response.amplitude[k, j, 0] * _UM, response.amplitude[k, j, 1] * _UM
             x, y = (u * np.exp(1j * theta)).real, (v * np.exp(1j * theta)).real
             ax.plot(x, y, ls=ls, color=colour, lw=1.4,
                     label=f"station {int(response.stations[j])} at {speed:g} rad/s "
@@ -654,8 +657,8 @@ def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = 
                         arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.2})
     ax.plot([0.0], [0.0], ls="none", marker="+", ms=8, color="k", label="centre")
     ax.set_aspect("equal", adjustable="datalim")
-    return _finish(ax, _labelled(ax), xlabel="X displacement u [m]",
-                   ylabel="Y displacement v [m]",
+    return _finish(ax, _labelled(ax), xlabel="X displacement u [µm]",
+                   ylabel="Y displacement v [µm]",
                    title=title or f"orbits: {_excitation_label(response)}; dot: t = 0")
 
 
@@ -708,8 +711,9 @@ def crossing_diagram(crossings: Sequence[CrossingPeak], *, ax=None, title: str |
     if ax is None:
         import matplotlib.pyplot as plt
 
-        fig, ax = plt.subplots(figsize=(10.5, max(4.0, 0.5 + 0.42 * len(crossings))))
-        fig.subplots_adjust(left=0.3, right=0.76, bottom=0.1, top=0.92)
+        height = max(4.0, 1.2 + 0.42 * len(crossings))
+        fig, ax = plt.subplots(figsize=(10.5, height))
+        fig.subplots_adjust(left=0.3, right=0.76, bottom=0.6 / height, top=1 - 0.45 / height)
     disks = sorted({d.index for c in crossings for d in c.disks})
     width = 0.8 / max(len(disks), 1)
     entries = []
