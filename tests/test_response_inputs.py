@@ -319,6 +319,8 @@ def test_single_station_job_runs(folder):
     doc = json.loads((out / "response.json").read_text())
     assert doc["stations"] == [0] and np.shape(doc["u_amplitude_m"]) == (16, 1)
     assert result.response.responses[0].blades[0].index == 0
+    model = json.loads((out / "results.json").read_text())["model"]
+    assert model["shaft_damping"] == {"alpha_1_s": 0.0, "beta_s": 1e-4, "frame": "stationary"}
 
 
 def test_response_figures_follow_the_figure_conventions(job):

@@ -153,7 +153,15 @@ def _whole_rotor_summary(result: AnalysisResult) -> dict:
         "coriolis": an.coriolis,
         "centrifugal_stiffening": an.centrifugal_stiffening,
         "engine_orders": list(an.engine_orders),
+        "shaft_damping": _shaft_damping(rotor),
     }
+
+
+def _shaft_damping(rotor) -> dict | None:
+    """The shaft's Rayleigh damping (``None`` without)."""
+    d = rotor.shaft_damping
+    return None if d is None else {"alpha_1_s": d.alpha_1_s, "beta_s": d.beta_s,
+                                   "frame": d.frame}
 
 
 def _model_summary(result: AnalysisResult) -> dict:
@@ -175,6 +183,7 @@ def _model_summary(result: AnalysisResult) -> dict:
         "coriolis": an.coriolis,
         "centrifugal_stiffening": an.centrifugal_stiffening,
         "engine_orders": list(an.engine_orders),
+        "shaft_damping": _shaft_damping(spec.rotor),
         "n_modes_reported": an.n_modes,
     }
 
