@@ -89,6 +89,7 @@ LOAD_DIRECTIONS = ("x", "y")
 
 _PEAK_SAMPLES = 33  # uniform samples of a crossing's bracket before the bounded search
 _CHUNK_BYTES = 64 * 1024**2  # matrices of the points solved at once
+_CANDIDATES = 32  # points followed by the peak search of the largest amplitude and stress
 
 
 # -- excitations ---------------------------------------------------------------------------
@@ -530,11 +531,41 @@ class _DiskProbe:
 
     @staticmethod
     def _bound(basis: np.ndarray, wp: np.ndarray, wm: np.ndarray, size: int):
-        """``a(D+)``, ``a(D-)`` (K, points) of ``basis`` (points * size, 2b)."""
+        """``a(D+)``, ``a(D-)`` (K, points) of ``basis`` (points * size, 2b).
+
+        In chunks of speeds, so the complex fields in memory stay small.
+        """
         k = wp.shape[0]
-        d = (basis @ np.concatenate([wp, wm]).T).reshape(-1, size, 2 * k)
-        peak = ellipse_peak(d, axis=1).T
-        return peak[:k], peak[k:]
+        chunk = max(1, _CHUNK_BYTES // 8 // (32 * basis.shape[0]))
+        ap = np.empty((k, basis.shape[0] // size))
+        am = np.empty_like(ap)
+        for start in range(0, k, chunk):
+            part = slice(start, start + chunk)
+            n = wp[part].shape[0]
+            d = (basis @ np.concatenate([wp[part], wm[part]]).T).reshape(-1, size, 2 * n)
+            peak = ellipse_peak(d, axis=1).T
+            ap[part], am[part] = peak[:n], peak[n:]
+        return ap, am
+
+    def _basis(self, key: str, subset: np.ndarray | None = None):
+        """The rows of the fields (``"max"``) or of the stress (``"stress"``), and their size."""
+        basis, size = (self.fields, 3) if key == "max" else (self.stress, 6)
+        if subset is None:
+            return basis, size
+        rows = (size * np.asarray(subset)[:, None] + np.arange(size)).ravel()
+        return basis[rows], size
+
+    def bounds(self, x_all: np.ndarray, key: str, subset: np.ndarray | None = None
+               ) -> np.ndarray:
+        """``(K, points)`` peak bounds of ``"max"`` (displacement) or ``"stress"``.
+
+        ``subset`` restricts them to some of the points (indexes into one sector's points,
+        or into the stress samples).
+        """
+        wp, wm = _forward_backward(x_all[:, self.pairs])
+        basis, size = self._basis(key, subset)
+        ap, am = self._bound(basis, wp, wm, size)
+        return ap + am
 
     def evaluate(self, x_all: np.ndarray, what: tuple[str, ...] = ("tip", "max", "stress")
                  ) -> dict:
@@ -1178,15 +1209,26 @@ def _crossing_row(engine: _Engine, r, excitation: Excitation, samples) -> Crossi
     scale = 1.0 / excitation.scale
     disks = []
     for probe in engine.probes:
-        sampled = probe.evaluate(x_sampled)
+        sampled = probe.evaluate(x_sampled, ("tip",))
         peaks = {}
-        for key in ("tip", "max", "stress"):
-            if sampled[key] is None:
+        tip = lambda s, p=probe: float(p.evaluate(state(s), ("tip",))["tip"][0])  # noqa: E731
+        speed, value = _maximize(tip, samples, sampled["tip"])
+        peaks["tip"] = (speed, value * scale)
+        for key in ("max", "stress"):
+            if key == "stress" and probe.stress is None:
                 peaks[key] = (None, None)
                 continue
-            fun = lambda s, key=key, p=probe: float(p.evaluate(state(s), (key,))[key][0])  # noqa: E731
-            speed, value = _maximize(fun, samples, sampled[key])
-            peaks[key] = (speed, value * scale)
+            # the search runs on the points largest near the best samples (the shape of a
+            # resonance does not change across its peak); the value reported is the
+            # largest over every point at the speed found
+            every = probe.bounds(x_sampled, key)
+            sampled[key] = every.max(axis=1)
+            near = np.argsort(sampled[key])[-3:]
+            candidates = np.unique(np.argsort(every[near], axis=1)[:, -_CANDIDATES:])
+            fun = lambda s, key=key, p=probe, c=candidates: float(  # noqa: E731
+                p.bounds(state(s), key, c).max())
+            speed, _ = _maximize(fun, samples, sampled[key])
+            peaks[key] = (speed, float(probe.bounds(state(speed), key).max()) * scale)
         best = int(np.argmax(sampled["max"]))
         disks.append(DiskPeak(
             index=probe.index, station=probe.station,
