@@ -22,7 +22,8 @@ Layers, each importing only those below it (SI units throughout):
   whirl, stability), ``sweep`` (Campbell and stiffness sweeps, tracking, critical speed
   map), ``resonance`` (engine-order crossings, critical speeds, interference margins),
   ``shapes`` (shaft-line shapes), ``character`` (what a mode is: its energy split
-  between shaft and disk pairs, a label such as "disk 2 FW");
+  between shaft and disk pairs, a label such as "disk 2 FW"), ``response`` (forced
+  response: unbalance, shaft-borne loads, FRFs, blade amplitudes, the crossing table);
 - disk front ends: ``truss`` (lumped trusses), ``fe`` (the built-in FE bladed disk);
 - application: ``io`` (model file, disk.npz, results; labelled data as xarray / netCDF /
   CSV; ParaView mode shapes), ``analysis`` (the main job's steps), ``styles`` (how curves
@@ -35,6 +36,17 @@ from .errors import BladeshaftError, BladeshaftWarning, ModelError, SolverError
 from .io import load_disk_npz, load_model, save_disk_npz
 from .model import HUB_DOFS, BladedDisk, MountedDisk, Rotor, Shaft
 from .resonance import CriticalSpeed, Resonance, critical_speeds, resonances
+from .response import (
+    Excitation,
+    ForcedResponse,
+    HarmonicLoad,
+    Unbalance,
+    crossing_peaks,
+    forced_response,
+    frequency_response,
+    harmonic_response,
+    unbalance_response,
+)
 from .solve import ModalSolution, natural_modes
 from .sweep import CriticalSpeedMap, Sweep, campbell, critical_speed_map, stiffness_sweep
 
@@ -45,6 +57,9 @@ __all__ = [
     "BladeshaftWarning",
     "CriticalSpeed",
     "CriticalSpeedMap",
+    "Excitation",
+    "ForcedResponse",
+    "HarmonicLoad",
     "Matrices",
     "ModalSolution",
     "ModelError",
@@ -54,15 +69,21 @@ __all__ = [
     "Shaft",
     "SolverError",
     "Sweep",
+    "Unbalance",
     "assemble",
     "campbell",
     "critical_speed_map",
     "critical_speeds",
+    "crossing_peaks",
+    "forced_response",
+    "frequency_response",
+    "harmonic_response",
     "load_disk_npz",
     "load_model",
     "natural_modes",
     "resonances",
     "save_disk_npz",
     "stiffness_sweep",
+    "unbalance_response",
 ]
 __version__ = "0.1.0"

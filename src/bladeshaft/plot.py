@@ -22,7 +22,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .styles import ENGINE_ORDER_COLOUR, UNCOUPLED_STYLES, UNSTABLE_COLOUR, curve_style
+from .styles import (
+    CURVE_COLOURS,
+    ENGINE_ORDER_COLOUR,
+    UNCOUPLED_STYLES,
+    UNSTABLE_COLOUR,
+    curve_style,
+)
 from .symmetry import engine_order_nodal_diameter
 
 if TYPE_CHECKING:
@@ -31,14 +37,19 @@ if TYPE_CHECKING:
     from .analysis import AnalysisResult, StiffnessCase, StripConvergence
     from .fe import InterferenceDiagram
     from .resonance import CriticalSpeed, Resonance
+    from .response import CrossingPeak, ForcedResponse, FrequencyResponse
     from .shapes import ShaftLineShape
     from .sweep import CriticalSpeedMap, ModalConvergence, Sweep
 
 __all__ = ["campbell_diagram", "stiffness_diagram", "convergence_diagram", "interference_diagram",
            "strip_convergence_diagram", "stiffness_case_diagram", "critical_speed_map_diagram",
-           "shaft_line_diagram", "main_job_figures", "save_main_job_figures", "figure_names"]
+           "shaft_line_diagram", "bode_diagram", "polar_diagram", "orbit_diagram",
+           "blade_amplitude_diagram", "crossing_diagram", "frf_diagram", "response_figures",
+           "response_figure_names", "main_job_figures", "save_main_job_figures",
+           "figure_names"]
 
 RPM_PER_RAD_S = 30.0 / np.pi
+_UM = 1e6  # m to µm: orbits and polar plots are drawn in micrometres
 _UNCOUPLED_LW = 0.9
 _CURVE_LW = 1.6
 
@@ -501,7 +512,304 @@ def figure_names(result: AnalysisResult) -> list[str]:
     if result.interference is not None:
         names += [f"interference_{float(s):g}rad_s.png"
                   for s in result.interference.speeds_rad_s]
+    return names + response_figure_names(result)
+
+
+def _stations(response, stations):
+    if stations is None:
+        return list(range(response.stations.size))
+    where = {int(s): j for j, s in enumerate(response.stations)}
+    missing = [s for s in stations if s not in where]
+    if missing:
+        raise ValueError(f"stations {missing} are not in the response "
+                         f"({response.stations.tolist()})")
+    return [where[s] for s in stations]
+
+
+def _excitation_label(response: ForcedResponse) -> str:
+    e = response.excitation
+    if e.order is not None:
+        return f"{e.name} ({e.order:g}x the speed)"
+    return f"{e.name} (fixed {e.frequency_hz:g} Hz)"
+
+
+def _rpm_axis(ax) -> None:
+    sec = ax.secondary_xaxis("top", functions=(lambda w: w * RPM_PER_RAD_S,
+                                               lambda r: r / RPM_PER_RAD_S))
+    sec.set_xlabel("spin speed [rpm]")
+
+
+def _positive(values: np.ndarray) -> np.ndarray:
+    """Amplitudes for a log axis: exact zeros (a speed at rest) left out."""
+    values = np.asarray(values, dtype=float)
+    return np.where(values > 0, values, np.nan)
+
+
+def bode_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = None, ax=None,
+                 rpm_axis: bool = True, title: str | None = None):
+    """Amplitude (log) and phase of ``u`` (solid) and ``v`` (dashed) against spin speed.
+
+    Parameters
+    ----------
+    response : ForcedResponse
+    stations : sequence of int, optional
+        Stations drawn (default all of the response), one colour each.
+    ax : pair of Axes, optional
+        Amplitude and phase axes (a new two-panel figure when ``None``).
+    rpm_axis : bool
+        A second speed axis in rpm on top.
+
+    Returns
+    -------
+    numpy.ndarray of two Axes
+        The amplitude axes (with the legend) first.
+    """
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(2, 1, figsize=(10.5, 7.2), sharex=True,
+                               gridspec_kw={"height_ratios": [3, 2]})
+        fig.subplots_adjust(left=0.085, right=0.69, bottom=0.08, top=0.88, hspace=0.08)
+    amp, phase = ax
+    speed = response.speed_rad_s
+    for c, j in enumerate(_stations(response, stations)):
+        colour, solid, dashed = curve_style(c)
+        s = int(response.stations[j])
+        for k, (name, ls) in enumerate((("u", solid), ("v", dashed))):
+            x = response.amplitude[:, j, k]
+            amp.plot(speed, _positive(np.abs(x)), ls=ls, color=colour, lw=_CURVE_LW,
+                     label=f"station {s}: {name}")
+            moving = np.abs(x) > 0
+            angle = np.full(speed.shape, np.nan)
+            angle[moving] = np.degrees(np.unwrap(np.angle(x[moving])))
+            phase.plot(speed, angle, ls=ls, color=colour, lw=1.0)
+    amp.set_yscale("log")
+    amp.set_xlim(speed[0], speed[-1])
+    low, high = phase.get_ylim()
+    phase.set_yticks(np.arange(90 * np.floor(low / 90), 90 * np.ceil(high / 90) + 1, 90))
+    if rpm_axis:
+        _rpm_axis(amp)
+    _finish(amp, _labelled(amp), xlabel="", ylabel="amplitude |U|, |V| [m]",
+            title=title or f"Bode diagram: {_excitation_label(response)}", which="both")
+    phase.set_xlabel("spin speed Ω [rad/s]")
+    phase.set_ylabel("phase angle(U), angle(V), unwrapped [deg]")
+    phase.grid(alpha=0.3)
+    return np.array([amp, phase])
+
+
+def polar_diagram(response: ForcedResponse, *, station: int | None = None, ax=None,
+                  labels: int = 8, title: str | None = None):
+    """Polar (Nyquist) plot: the complex amplitudes ``U`` and ``V`` of one station over speed.
+
+    ``Re`` against ``Im`` [µm], ``U`` solid, ``V`` dashed, about ``labels`` speeds [rad/s]
+    annotated along ``U`` (spread along the curve); the station defaults to the one with
+    the largest orbit.
+    """
+    ax = _axes(ax)
+    if station is None:
+        j = int(np.unravel_index(np.argmax(response.major_semi_axis_m),
+                                 response.major_semi_axis_m.shape)[1])
+    else:
+        j = _stations(response, [station])[0]
+    speed = response.speed_rad_s
+    colour, solid, dashed = curve_style(0)
+    for k, (name, ls) in enumerate((("U", solid), ("V", dashed))):
+        x = response.amplitude[:, j, k] * _UM
+        ax.plot(x.real, x.imag, ls=ls, color=colour, lw=1.4, marker=".", ms=3,
+                label=f"{name} (station {int(response.stations[j])})")
+    u = response.amplitude[:, j, 0] * _UM
+    arc = np.r_[0.0, np.cumsum(np.abs(np.diff(u)))]
+    if arc[-1] > 0:
+        picks = np.unique(np.searchsorted(arc, np.linspace(0.0, arc[-1], max(labels, 2))))
+        big = 0.05 * np.max(np.abs(u))  # no labels piled up at the origin
+        for i in np.minimum(picks, speed.size - 1):
+            if abs(u[i]) >= big:
+                ax.annotate(f"{speed[i]:g}", (u[i].real, u[i].imag), fontsize=7, alpha=0.8,
+                            xytext=(3, 3), textcoords="offset points")
+    ax.plot([0.0], [0.0], ls="none", marker="+", ms=8, color="k", label="origin")
+    ax.set_aspect("equal", adjustable="datalim")
+    return _finish(ax, _labelled(ax), xlabel="real part [µm]", ylabel="imaginary part [µm]",
+                   title=title or f"polar plot: {_excitation_label(response)}; labels: spin "
+                   "speed [rad/s]")
+
+
+def orbit_diagram(response: ForcedResponse, *, stations: Sequence[int] | None = None, ax=None,
+                  title: str | None = None):
+    """Orbits ``(Re(U e^{iwt}), Re(V e^{iwt}))`` of the stations at each speed of ``response``.
+
+    In µm; one colour per station, one line style per speed; a dot marks ``t = 0`` and an
+    arrow the sense of the whirl.
+    """
+    ax = _axes(ax)
+    theta = np.linspace(0.0, 2.0 * np.pi, 181)
+    chosen = _stations(response, stations)
+    for k, speed in enumerate(response.speed_rad_s):
+        for c, j in enumerate(chosen):
+            colour, solid, dashed = curve_style(c + len(CURVE_COLOURS) * (k // 2))
+            ls = solid if k % 2 == 0 else dashed
+            u, v = response.amplitude[k, j, 0] * _UM, response.amplitude[k, j, 1] * _UM
+            x, y = (u * np.exp(1j * theta)).real, (v * np.exp(1j * theta)).real
+            ax.plot(x, y, ls=ls, color=colour, lw=1.4,
+                    label=f"station {int(response.stations[j])} at {speed:g} rad/s "
+                    f"({response.whirl[k, j]})")
+            ax.plot(x[0], y[0], ls="none", marker="o", color=colour, ms=4)
+            ax.annotate("", xy=(x[12], y[12]), xytext=(x[6], y[6]),
+                        arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.2})
+    ax.plot([0.0], [0.0], ls="none", marker="+", ms=8, color="k", label="centre")
+    ax.set_aspect("equal", adjustable="datalim")
+    return _finish(ax, _labelled(ax), xlabel="X displacement u [µm]",
+                   ylabel="Y displacement v [µm]",
+                   title=title or f"orbits: {_excitation_label(response)}; dot: t = 0")
+
+
+def blade_amplitude_diagram(response: ForcedResponse, *, resonances: Sequence[Resonance] = (),
+                            operating_range_rad_s: tuple[float, float] | None = None, ax=None,
+                            rpm_axis: bool = True, title: str | None = None):
+    """Blade amplitude bounds of every flexible disk against spin speed (log).
+
+    Tip solid, largest point dashed, one colour per disk; the crossings of the response's
+    order (``resonances``) as thin vertical lines, the operating range shaded.
+    """
+    ax = _axes(ax, top_axis=rpm_axis)
+    speed = response.speed_rad_s
+    entries = []
+    if operating_range_rad_s is not None:
+        patch = ax.axvspan(*operating_range_rad_s, color="#ffa500", alpha=0.1, lw=0)
+        entries.append((patch, "operating range"))
+    for c, blade in enumerate(response.blades):
+        colour, solid, dashed = curve_style(c)
+        label = f"disk {blade.index} (station {blade.station}, {blade.n_blades} blades)"
+        for values, ls, what in ((blade.tip_amplitude_m, solid, "tip"),
+                                 (blade.max_amplitude_m, dashed, "largest point")):
+            line, = ax.plot(speed, _positive(values), ls=ls, color=colour, lw=_CURVE_LW)
+            entries.append((line, f"{label}: {what}"))
+    order = response.excitation.order
+    marked = sorted({c.speed_rad_s for c in resonances if order is not None
+                     and c.order == order and speed[0] <= c.speed_rad_s <= speed[-1]})
+    if marked:  # one artist for every crossing (x in data, y across the axes)
+        xs, ys = _with_gaps([[x, x] for x in marked], [[0.0, 1.0]] * len(marked))
+        line, = ax.plot(xs, ys, color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.5, ls=":",
+                        transform=ax.get_xaxis_transform())
+        entries.append((line, f"Campbell crossings of {order:g}x"))
+    ax.set_yscale("log")
+    ax.set_xlim(speed[0], speed[-1])
+    if rpm_axis:
+        _rpm_axis(ax)
+    return _finish(ax, entries, xlabel="spin speed Ω [rad/s]",
+                   ylabel="blade displacement amplitude (peak bound, disk frame) [m]",
+                   title=title or f"blade amplitudes: {_excitation_label(response)}",
+                   which="both")
+
+
+def crossing_diagram(crossings: Sequence[CrossingPeak], *, ax=None, title: str | None = None):
+    """The crossing table as bars: each crossing's peak largest-point amplitude per disk.
+
+    One bar per crossing and disk (log scale), labelled with mode, order, speed and the
+    excitation's unit; hatched where the crossing is not resonant (the value is the flank
+    of a neighbouring resonance).
+    """
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        height = max(4.0, 1.2 + 0.42 * len(crossings))
+        fig, ax = plt.subplots(figsize=(10.5, height))
+        fig.subplots_adjust(left=0.3, right=0.76, bottom=0.6 / height, top=1 - 0.45 / height)
+    disks = sorted({d.index for c in crossings for d in c.disks})
+    width = 0.8 / max(len(disks), 1)
+    entries = []
+    for k, index in enumerate(disks):
+        colour = curve_style(k)[0]
+        for i, c in enumerate(crossings):
+            for d in c.disks:
+                if d.index == index:
+                    ax.barh(i + (k - 0.5 * (len(disks) - 1)) * width, d.max_amplitude,
+                            height=width, color=colour, hatch=None if d.resonant else "//",
+                            edgecolor="k" if not d.resonant else colour, lw=0.3)
+        entries.append((_proxy(color=colour, lw=6), f"disk {index}"))
+    if any(not d.resonant for c in crossings for d in c.disks):
+        from matplotlib.patches import Patch
+
+        entries.append((Patch(facecolor="w", hatch="//", edgecolor="k"),
+                        "not resonant (a neighbour's flank)"))
+    ax.set_yticks(range(len(crossings)),
+                  [f"mode {c.mode}, {c.order}x, {c.speed_rad_s:.0f} rad/s, {c.whirl}, "
+                   f"[m per {c.unit}]" for c in crossings], fontsize=7)
+    ax.set_ylim(len(crossings) - 0.5, -0.5)
+    ax.set_xscale("log")
+    return _finish(ax, entries,
+                   xlabel="peak blade amplitude (largest point) per unit excitation [m per "
+                   "unit]", ylabel="", title=title or "Campbell crossings: peak blade amplitude",
+                   which="both")
+
+
+def frf_diagram(frf: FrequencyResponse, *, ax=None, title: str | None = None):
+    """Receptance magnitudes ``|u| / F`` and ``|v| / F`` against frequency (log ordinate).
+
+    One colour per output station and spin speed, ``u`` solid and ``v`` dashed.
+    """
+    ax = _axes(ax)
+    for p, speed in enumerate(frf.speed_rad_s):
+        for j, s in enumerate(frf.stations):
+            colour, solid, dashed = curve_style(p * frf.stations.size + j)
+            for k, (name, ls) in enumerate((("u", solid), ("v", dashed))):
+                ax.plot(frf.frequency_hz, _positive(np.abs(frf.receptance[p, :, j, k])),
+                        ls=ls, color=colour, lw=1.2,
+                        label=f"{name} at station {int(s)}, {speed:g} rad/s")
+    ax.set_yscale("log")
+    ax.set_xlim(frf.frequency_hz[0], frf.frequency_hz[-1])
+    return _finish(ax, _labelled(ax), xlabel="excitation frequency [Hz]",
+                   ylabel=f"receptance [m/{frf.input_unit}]",
+                   title=title or f"frequency response: unit {frf.input_coordinate} load at "
+                   f"station {frf.input_station}", which="both")
+
+
+def _slug(name: str) -> str:
+    return "".join(ch if ch.isalnum() else "_" for ch in name.lower()).strip("_")
+
+
+def response_figure_names(result: AnalysisResult) -> list[str]:
+    """File names of :func:`response_figures`, in order, without drawing anything."""
+    response = result.response
+    if response is None:
+        return []
+    names = []
+    for r in response.responses:
+        slug = _slug(r.excitation.name)
+        names.append(f"response_{slug}_bode.png")
+        if r.excitation.is_unbalance:
+            names.append(f"response_{slug}_polar.png")
+        names.append(f"response_{slug}_orbits.png")
+        if r.blades:
+            names.append(f"response_{slug}_blades.png")
+    if response.crossings:
+        names.append("crossings.png")
+    if response.frf is not None:
+        names.append("frf.png")
     return names
+
+
+def response_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
+    """The forced-response figures of an analysis as ``(file name, axes)``.
+
+    Per excitation a Bode diagram, the orbits and the blade amplitudes, and for the
+    unbalance a polar plot (``response_<excitation>_<kind>.png``); the crossing table
+    (``crossings.png``); the frequency responses (``frf.png``).
+    """
+    response = result.response
+    names = iter(response_figure_names(result))
+    for r, orbits in zip(response.responses, response.orbits, strict=True):
+        yield next(names), bode_diagram(r)[0]
+        if r.excitation.is_unbalance:  # one critical at a time: the rotordynamic polar plot
+            yield next(names), polar_diagram(r)
+        yield next(names), orbit_diagram(orbits)
+        if r.blades:
+            yield next(names), blade_amplitude_diagram(
+                r, resonances=result.resonances,
+                operating_range_rad_s=result.spec.analysis.operating_range_rad_s)
+    if response.crossings:
+        yield next(names), crossing_diagram(response.crossings)
+    if response.frf is not None:
+        yield next(names), frf_diagram(response.frf)
 
 
 def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
@@ -534,6 +842,8 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
             yield next(names), interference_diagram(
                 result.interference, speed_index=i, engine_orders=an.engine_orders,
                 max_frequency_hz=cap)
+    if result.response is not None:
+        yield from response_figures(result)
 
 
 def save_main_job_figures(result: AnalysisResult, out_dir, *,
