@@ -144,7 +144,11 @@ def analyze(model: str, out_dir: str, overwrite: bool, no_plots: bool, quiet: bo
     if not quiet:
         sweep = result.reported
         unstable = bool(result.campbell.unstable.any())  # beyond the reported modes too
-        click.echo(f"{sweep.n_modes} modes at {sweep.speed_rad_s.size} speeds, "
+        kept = result.spec.analysis.n_modes
+        modes = (f"{sweep.n_modes} modes" if kept is None or kept >= result.campbell.n_modes
+                 else f"the lowest {kept} of {result.campbell.n_modes} modes "
+                      f"({sweep.n_modes} tracked curves)")
+        click.echo(f"{modes} at {sweep.speed_rad_s.size} speeds, "
                    f"{len(result.resonances)} engine-order resonances"
                    f"{', UNSTABLE modes found' if unstable else ''}; wrote "
                    f"{written_summary(out_dir)} in {time.perf_counter() - start:.1f} s")
