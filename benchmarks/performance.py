@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.timing import best
 from bladeshaft import Rotor, Shaft, campbell, load_disk_npz, stiffness_sweep
 from bladeshaft.assembly import coefficients
 from bladeshaft.solve import single_threaded_blas
@@ -40,13 +41,6 @@ FAN = ROOT / "examples" / "lumped_fan" / "disk.npz"
 E3 = ROOT / "examples" / "e3_fan" / "model.toml"
 
 
-def best(fn, repeats=5):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def rotor(b: int) -> Rotor:

@@ -25,6 +25,7 @@ from tests.reference.fe_direct import (
     every_nd1_pair_disk,
 )
 
+from benchmarks.timing import best
 from bladeshaft import BladedDisk
 
 
@@ -47,13 +48,6 @@ def main():
     print_per_speed(per_speed_times())
 
 
-def best(fn, repeats=5):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def per_speed_times() -> dict:

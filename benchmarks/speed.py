@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.timing import best
 from bladeshaft import Rotor, Shaft, campbell, load_disk_npz
 from bladeshaft.assembly import assemble
 from bladeshaft.solve import natural_modes, single_threaded_blas
@@ -17,13 +18,6 @@ from bladeshaft.solve import natural_modes, single_threaded_blas
 FAN = Path(__file__).resolve().parents[1] / "examples" / "lumped_fan" / "disk.npz"
 
 
-def best(fn, repeats=5):
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main():
