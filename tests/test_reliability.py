@@ -490,8 +490,9 @@ PROBES = {
         r"stiffness scale 1e\+300 puts the shaft out of scale: .* = 9.56454e\+307 is"),
     "response speed 1e300": (BASE_BEAM + UNB.format("1e-3").replace(
         "[0.0, 200.0, 400.0]", "[0.0, 1e300]"),  # numpy warnings came first
-        r"^error: unbalance: at 1e\+300 rad/s the unbalance force m e Omega\^2 of 0.001 kg m "
-        r"is beyond floating-point range"),
+        # refused by the spin-speed bound now, before the rotor is built (the unbalance
+        # force's overflow, which named it before, is tested through the Python API below)
+        r"^error: response.speeds_rad_s\[1\] = 1e\+300 rad/s; at most 1e\+06 rad/s"),
     # class 6: [analysis] refuses negative speeds as [response] does
     "negative analysis speed": (BASE_BEAM.replace("[0.0, 200.0, 400.0]", "[-100.0, 0.0]"),
                                 r"analysis.speeds_rad_s must be >= 0 .* entry 0 is -100"),
@@ -552,6 +553,16 @@ def test_the_python_api_refuses_negative_speeds_in_campbell_as_in_the_response(s
             campbell(rotor, [-100.0, 0.0])
         else:
             unbalance_response(rotor, [Unbalance(1e-3, 0.0, 2)], [-100.0, 0.0])
+
+
+def test_an_unbalance_force_past_floating_point_range_is_named_in_the_python_api(fan):
+    """1e300 rad/s: m e Omega^2 overflows. The model file refuses the speed first (the
+    spin-speed bound); the Python API names the overflow."""
+    from bladeshaft.errors import ModelError
+
+    with pytest.raises(ModelError, match=r"at 1e\+300 rad/s the unbalance force m e "
+                                         r"Omega\^2 of 0.001 kg m is beyond floating-point"):
+        unbalance_response(beam_rotor(fan), [Unbalance(1e-3, 0.0, 2)], [0.0, 1e300])
 
 
 @pytest.mark.parametrize("base", ["whole rotor", "cantilever"])

@@ -8,12 +8,16 @@ for real models on a workstation; a limit that stops a genuine model can be rais
 
 from __future__ import annotations
 
+import numpy as np
+
 from .errors import ModelError
+from .units import RAD_S_PER_RPM
 
 __all__ = ["MAX_ARRAY_FILE_BYTES", "MAX_SWEEP_POINTS", "MAX_STUDY_CASES", "MAX_ENGINE_ORDER",
            "MAX_ENGINE_ORDERS",
            "MAX_FE_SECTOR_DOFS", "WARN_FE_SECTOR_DOFS", "MAX_SWEEP_SECONDS",
-           "WARN_SWEEP_SECONDS", "sweep_seconds", "check_sweep", "band_sweep_seconds"]
+           "WARN_SWEEP_SECONDS", "MAX_SPEED_RAD_S", "sweep_seconds", "check_sweep",
+           "band_sweep_seconds", "check_speeds"]
 
 MAX_ARRAY_FILE_BYTES = 2 * 1024**3
 """Largest total of the arrays of one ``.npz`` file once inflated (2 GiB): a disk model of a
@@ -45,6 +49,18 @@ MAX_SWEEP_SECONDS = 3600.0
 
 WARN_SWEEP_SECONDS = 30.0
 """A sweep estimated to take longer than this is announced (progress is shown)."""
+
+MAX_SPEED_RAD_S = 1e6
+"""Fastest spin speed [rad/s] of an analysis (about 9.5 million rpm), a spool's own
+(``|speed_ratio|`` times the reference speed) included.
+
+The fastest rotating machines built turn at about 1e4 (turbomolecular pumps,
+ultracentrifuges) to 1.3e5 rad/s (MEMS micro gas turbines, 1.2 million rpm); the bound is
+almost ten times the latter. It is also a tip-speed bound without the radius: at 1e6 rad/s
+a part 2 mm from the axis moves at 2 km/s, above ``sqrt(sigma / rho)`` of every structural
+material (about 1.8 km/s for carbon fibre, 0.6 km/s for titanium), the speed at which a
+spinning ring bursts under its own hoop stress. Speeds like 4e10 rad/s passed ``check``
+and then ground through the sweep's mode tracking for hours."""
 
 _FLOPS_PER_SECOND = 2e9  # one core, dense LAPACK on small matrices (measured order)
 
@@ -97,3 +113,43 @@ def check_sweep(n_points: int, n_dof: int, *, name: str,
                          f"{seconds / 3600:.1f} h; the limit is {MAX_SWEEP_SECONDS / 3600:g} h "
                          f"({advice})")
     return seconds
+
+
+def check_speeds(values, *, name: str, unit: str = "rad/s", ratio: float = 1.0,
+                 why: str = "") -> None:
+    """Refuse a spin speed above :data:`MAX_SPEED_RAD_S`, naming the field and the entry.
+
+    Parameters
+    ----------
+    values : float or array_like
+        The speeds as given, in ``unit``.
+    name : str
+        The field named in the message (``analysis.speeds_rad_s``).
+    unit : {"rad/s", "rpm"}
+        The unit of ``values``.
+    ratio : float
+        The speed a shaft turns at over ``values`` (a spool's ``|speed_ratio|``; 1: the
+        values themselves are the spin).
+    why : str
+        What ``ratio`` is, named in the message (``[[shaft]] #2 ('hp').speed_ratio = 1e9
+        times``).
+    """
+    speeds = np.abs(np.atleast_1d(np.asarray(values, dtype=float))).ravel()
+    if not speeds.size:
+        return
+    to_rad_s = RAD_S_PER_RPM if unit == "rpm" else 1.0
+    spin = speeds * to_rad_s * abs(ratio)
+    i = int(np.argmax(spin))
+    if not spin[i] > MAX_SPEED_RAD_S:  # NaN is the field's own validation's
+        return
+    entry = f"{name}[{i}]" if speeds.size > 1 else name
+    if why:
+        what = f"{why} {entry} = {speeds[i]:g} {unit} turns the shaft at {spin[i]:.3g} rad/s"
+    elif unit == "rpm":
+        what = f"{entry} = {speeds[i]:g} rpm ({spin[i]:.3g} rad/s)"
+    else:
+        what = f"{entry} = {speeds[i]:g} rad/s"
+    raise ModelError(f"{what}; at most {MAX_SPEED_RAD_S:g} rad/s "
+                     f"({MAX_SPEED_RAD_S / RAD_S_PER_RPM:.3g} rpm, "
+                     "bladeshaft.limits.MAX_SPEED_RAD_S): ten times the fastest machines "
+                     "built, and a tip speed no material survives 2 mm from the axis")

@@ -28,7 +28,7 @@ from .._validate import as_array, as_bool, as_choice, as_float, as_increasing, a
 from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..cache import ArrayCache
 from ..errors import ModelError
-from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
+from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS, check_speeds
 from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
 from ..response import RESPONSE_DOFS, Excitation, HarmonicLoad, Unbalance
 from ..shaft import (
@@ -444,7 +444,40 @@ def _speeds(table: dict, section: str, *, key: str = "speeds", required: bool = 
             raise ModelError(f"{section}.{rad} (or {section}.{rpm}) is required")
         return None
     values = _values(table[given[0]], f"{section}.{given[0]}", log=False)
+    check_speeds(values, name=f"{section}.{given[0]}",
+                 unit="rpm" if given[0] == rpm else "rad/s")
     return values * RAD_S_PER_RPM if given[0] == rpm else values
+
+
+_SPEED_SECTIONS = ("analysis", "response", "frf", "stiffness_sweep", "interference",
+                   "mode_shapes")
+"""The sections whose ``speeds_rad_s`` / ``speeds_rpm`` are spin speeds (several shafts:
+the reference speed each spool's ``speed_ratio`` multiplies)."""
+
+
+def _check_speeds_first(doc: dict, spools: list[dict] | None = None) -> None:
+    """Every section's speeds bounded (:func:`bladeshaft.limits.check_speeds`) up front.
+
+    Before the rotor is built (an FE disk build takes minutes): a speed past
+    :data:`~bladeshaft.limits.MAX_SPEED_RAD_S` is refused at once, as is, with ``spools``
+    (the ``[[shaft]]`` tables, their ratios checked), a spool's ``|speed_ratio|`` times a
+    reference speed past it. The sections are parsed again, in order, later.
+    """
+    for section in _SPEED_SECTIONS:
+        table = doc.get(section)
+        if not isinstance(table, dict):
+            continue  # not a table: its own parser names it
+        values = _speeds(table, section, required=section == "analysis")
+        if values is None:
+            continue
+        key = "speeds_rpm" if "speeds_rpm" in table else "speeds_rad_s"
+        given = values / RAD_S_PER_RPM if key == "speeds_rpm" else values
+        for i, spool in enumerate(spools or ()):
+            ratio = float(spool.get("speed_ratio", 1.0))
+            check_speeds(given, name=f"{section}.{key}", unit=key.partition("_")[2]
+                         .replace("rad_s", "rad/s"), ratio=ratio,
+                         why=f"[[shaft]] #{i + 1} ({spool['name']!r}).speed_ratio = {ratio:g} "
+                             "times")
 
 
 def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> tuple[int, ...]:
@@ -554,6 +587,8 @@ def _operating_range(table: dict) -> tuple[float, float] | None:
     if not low < high:
         raise ModelError(f"analysis.{key} must be [low, high] with 0 <= low < high; got "
                          f"{value!r}")
+    check_speeds([low, high], name=f"analysis.{key}", unit="rpm" if key.endswith("_rpm")
+                 else "rad/s")
     if key.endswith("_rpm"):
         low, high = low * RAD_S_PER_RPM, high * RAD_S_PER_RPM
     return low, high
@@ -622,6 +657,8 @@ def _convergence(table, rotor: Rotor, fe_params) -> ConvergenceSpec:
     if len(keys) != 1:
         raise ModelError("give convergence.speed_rad_s or convergence.speed_rpm (exactly one)")
     speed = as_float(table[keys[0]], name=f"convergence.{keys[0]}", nonnegative=True)
+    check_speeds(speed, name=f"convergence.{keys[0]}",
+                 unit="rpm" if keys[0] == "speed_rpm" else "rad/s")
     if keys[0] == "speed_rpm":
         speed *= RAD_S_PER_RPM
     strips = table.get("strips", [])
@@ -1107,6 +1144,8 @@ def _unbalance_max_speed(table: dict, label: str, analysis: Analysis) -> float:
         raise ModelError(f"{label}: give max_speed_rad_s or max_speed_rpm, not both")
     if keys:
         value = as_float(table[keys[0]], name=f"{label}.{keys[0]}", positive=True)
+        check_speeds(value, name=f"{label}.{keys[0]}",
+                     unit="rpm" if keys[0] == "max_speed_rpm" else "rad/s")
         return value * RAD_S_PER_RPM if keys[0] == "max_speed_rpm" else value
     if analysis.operating_range_rad_s is None:
         raise ModelError(f"{label}: give max_speed_rad_s (or max_speed_rpm), the maximum "
@@ -1467,6 +1506,7 @@ def _coupled_model(doc: dict, path: Path, log, cache_dir, progress) -> ModelFile
                            "stiffness_sweep", "frf", "mode_shapes"):
             _check_keys(table, section)
     cache = None if cache_dir is None else Path(cache_dir)
+    _check_speeds_first(doc, spool_tables(doc, path))  # before any spool is built
     coupled, params = _coupled_rotor(doc, path, log, cache, progress)
     table = doc["analysis"]
     if table.get("frame", "fixed") != "fixed":
@@ -1789,6 +1829,7 @@ def model_from_mapping(doc: dict, *, path: str | Path,
     for section, table in doc.items():
         if section not in _ARRAY_SECTIONS:  # checked by the kind of item they describe
             _check_keys(table, section)  # every key, before any expensive step
+    _check_speeds_first(doc)  # before the rotor (an FE disk build) is
 
     cache = None if cache_dir is None else Path(cache_dir)
     rotor, disk_params, disk_tables = _rotor(doc, path, log, cache, progress)
