@@ -97,15 +97,45 @@ def test_the_default_and_the_new_keys_leave_the_lateral_model_bit_for_bit(tmp_pa
     plain["shaft"] = beam(RHO, 5)
     base = load(plain, tmp_path)
     assert base.analysis.motion == "lateral"
+    # the new keys are refused with the lateral motion (below): the rotor that carries
+    # them, read for the axial/torsional motion, assembles the same lateral matrices
     extended = copy.deepcopy(doc_of(shaft=beam(RHO, 5)))
-    extended["analysis"]["motion"] = "lateral"
     extended["torsional_coupling"] = [{"station_a": 0, "station_b": 4,
                                        "stiffness_n_m_rad": 1e5}]
     other = load(extended, tmp_path)
+    assert other.rotor.torsional_couplings and other.rotor.bearings[1].kzz == 3.0e8
     for s in (0.0, 100.0):
         a, b = assemble(base.rotor, s), assemble(other.rotor, s)
         for key in ("mass", "damping", "stiffness"):
             assert np.array_equal(getattr(a, key), getattr(b, key))
+
+
+@pytest.mark.parametrize("motion", [None, "lateral"])
+def test_the_lateral_motion_refuses_the_axial_torsional_keys_by_name(motion, tmp_path):
+    """Ignored in silence by the lateral model, they can only mean the axial/torsional
+    model was meant: each refused naming its table, key and the motion to set."""
+    def lateral(doc):
+        if motion is None:
+            del doc["analysis"]["motion"]
+        else:
+            doc["analysis"]["motion"] = motion
+        return doc
+
+    fix = r"analysis.motion = 'lateral' \(the default\) does not solve: set analysis.motion"
+    coupling = lateral(copy.deepcopy(doc_of(shaft=beam(RHO, 5)))) | {
+        "torsional_coupling": [{"station_a": 0, "station_b": 4, "stiffness_n_m_rad": 1e5}]}
+    for b in coupling["bearing"]:
+        for k in ("kzz", "czz", "torsional_stiffness_n_m_rad", "torsional_damping_n_m_s_rad"):
+            b.pop(k, None)
+    with pytest.raises(ModelError, match=r"\[\[torsional_coupling\]\] tables act on the "
+                                         r"axial and torsional motion only, which " + fix):
+        load(coupling, tmp_path)
+    for key in ("kzz", "czz", "torsional_stiffness_n_m_rad", "torsional_damping_n_m_s_rad"):
+        doc = lateral(copy.deepcopy(doc_of()))
+        doc["bearing"][1] = {"station": 1, "kxx": 1e7, "kyy": 1e7, key: 1.0}
+        with pytest.raises(ModelError, match=rf"\[\[bearing\]\] #2: \['{key}'\] act on .*"
+                                             + fix):
+            load(doc, tmp_path)
 
 
 def _flexible(tmp_path, with_nd0=True):
@@ -147,6 +177,9 @@ def test_a_flexible_disk_takes_its_nd0_set_from_disk_npz(tmp_path):
     # the lateral family of the same file is the disk without the set
     lateral = copy.deepcopy(doc)
     lateral["analysis"]["motion"] = "lateral"
+    for b in lateral["bearing"]:  # refused with the lateral motion
+        for k in ("kzz", "torsional_stiffness_n_m_rad"):
+            b.pop(k, None)
     assert load(lateral, tmp_path).rotor.disks[0].nd0 is None
 
 

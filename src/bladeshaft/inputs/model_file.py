@@ -18,6 +18,7 @@ Unknown sections and keys, values of the wrong type and values out of range are
 from __future__ import annotations
 
 import tomllib
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,7 +28,7 @@ import numpy as np
 from .._validate import as_array, as_bool, as_choice, as_float, as_increasing, as_int
 from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..cache import ArrayCache
-from ..errors import ModelError
+from ..errors import BladeshaftWarning, ModelError
 from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS, check_speeds
 from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
 from ..response import RESPONSE_DOFS, Excitation, HarmonicLoad, Unbalance
@@ -851,6 +852,7 @@ def _ross_rotor(doc: dict, path: Path, log, cache, progress):
     except ModelError as exc:
         raise ModelError(f"shaft.file: {exc}") from None
     ross = parts.rotor
+    _warn_ross_thrust(ross, doc, path)
     tags = {}
     for i, (tag, d) in enumerate(zip(parts.disk_tags, ross.disks, strict=True)):
         tags[tag] = tags[d.name] = i
@@ -1101,6 +1103,47 @@ def _check_torsional_axial(rotor: Rotor, motion: str) -> None:
         assemble_torsional_axial(rotor, 0.0)
     except ModelError as exc:
         raise ModelError(f"analysis.motion = {motion!r}: {exc}") from None
+
+
+def _refuse_lateral_torsion(doc: dict, path: Path) -> None:
+    """``analysis.motion = "lateral"``: the axial/torsional keys refused by name.
+
+    The lateral model never sees a ``[[torsional_coupling]]`` or a ``[[bearing]]``'s
+    ``kzz``, ``czz`` or torsional restraint (they act on ``w`` and ``theta_z`` only); given
+    with the lateral motion they were ignored in silence, and can mean nothing else than
+    that the axial/torsional model was meant. (A ROSS file's own ``kzz``, ``czz`` are the
+    peer's model, not a key of this file: :func:`_ross_rotor` warns of them.)
+    """
+    if _motion(doc) != "lateral":
+        return
+    why = ("act on the axial and torsional motion only, which analysis.motion = 'lateral' "
+           "(the default) does not solve: set analysis.motion = 'torsional_axial' (or "
+           "'all'), or remove them")
+    if "torsional_coupling" in doc:
+        raise ModelError(f"{path}: [[torsional_coupling]] tables {why}")
+    tables = doc.get("bearing", [])
+    for i, t in enumerate(tables if isinstance(tables, list) else []):
+        given = [k for k in AXIAL_TORSIONAL_COEFFICIENTS if isinstance(t, dict) and k in t]
+        if given:
+            raise ModelError(f"{path}: [[bearing]] #{i + 1}: {given} {why}")
+
+
+def _warn_ross_thrust(rotor: Rotor, doc: dict, path: Path) -> None:
+    """A ROSS file's bearings with ``kzz``/``czz`` under the lateral motion: a warning.
+
+    Unlike a key of the model file (refused: :func:`_refuse_lateral_torsion`) they belong to
+    the peer's six-DOF model, which the lateral analysis of the same file rightly leaves
+    out; the warning says they are unused here.
+    """
+    if _motion(doc) != "lateral":
+        return
+    unused = [f"{b.label} ({', '.join(k for k in ('kzz', 'czz') if getattr(b, k))})"
+              for b in rotor.bearings if b.kzz or b.czz]
+    if unused:
+        warnings.warn(f"{path}: shaft.file: the ROSS bearings' thrust coefficients "
+                      f"{', '.join(unused)} act on the axial motion only: unused with "
+                      "analysis.motion = 'lateral' (set 'torsional_axial' or 'all' to "
+                      "solve it)", BladeshaftWarning, stacklevel=4)
 
 
 def _refuse_coupled_torsion(doc: dict, path: Path) -> None:
@@ -1826,6 +1869,7 @@ def model_from_mapping(doc: dict, *, path: str | Path,
         _refuse_coupled_torsion(doc, path)
         return _coupled_model(doc, path, log, cache_dir, progress)
     _refuse_shaft_keys(doc, path)
+    _refuse_lateral_torsion(doc, path)
     for section, table in doc.items():
         if section not in _ARRAY_SECTIONS:  # checked by the kind of item they describe
             _check_keys(table, section)  # every key, before any expensive step
