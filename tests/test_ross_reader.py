@@ -40,6 +40,7 @@ linearly instead of PCHIP or clipped instead of extrapolated each move these by 
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import warnings
 from pathlib import Path
@@ -74,7 +75,7 @@ MATRICES_MEASURED = {"rotor_example_with_damping": 4e-16, "compressor_example": 
 
 def read(name: str):
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", BladeshaftWarning)  # 6dof: kzz dropped (tested below)
+        warnings.simplefilter("ignore", BladeshaftWarning)  # e.g. ROSS's extrapolation
         return read_ross(DATA / f"{name}.toml")
 
 
@@ -179,11 +180,99 @@ def test_rotor_damping_is_the_file_s_alpha_beta_and_reaches_the_disks():
     assert np.max(np.abs(partial.amplitude[:, 0, :2])) > 4 * peak
 
 
-def test_axial_bearing_coefficients_are_dropped_with_a_warning():
-    with pytest.warns(BladeshaftWarning, match=r"axial coefficients \['kzz'\].*dropped"):
+def test_axial_bearing_coefficients_are_carried_into_the_bearings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # kzz is carried now: nothing dropped, no warning
         rotor = read_ross(DATA / "rotor_example_6dof.toml")
     assert not rotor.shaft.shear and not rotor.shaft.rotary_inertia
     assert rotor.shaft.gyroscopic_effects
+    # the file's kzz = [100000.0] on both bearings, czz = [0.0]
+    assert [(b.kzz, b.czz) for b in rotor.bearings] == [(1e5, 0.0), (1e5, 0.0)]
+
+
+def test_what_a_bearing_cannot_carry_is_dropped_with_a_warning(tmp_path):
+    path = edited(tmp_path, "mzz = [ 0.0,]", "mzz = [ 2.5,]", name="rotor_example_6dof")
+    with pytest.warns(BladeshaftWarning, match=r"Bearing 0'.*axial coefficients \['mzz'\] .*"
+                                               r"dropped: a bearing has no axial mass"):
+        rotor = read_ross(path)
+    assert rotor.bearings[0].kzz == 1e5  # the rest is carried
+    # a thrust coefficient that varies along the bearing's speed table (the others
+    # numbers: ROSS broadcasts them over the axis)
+    text = (DATA / "rotor_example_6dof.toml").read_text()
+    cut = text.index('["BearingElement_Bearing 1"]')
+    head = re.sub(r"(\n[kcm][xyz]{2}) = \[ (\S+),\]", r"\1 = \2", text[:cut])
+    head = head.replace("kzz = 100000.0", "kzz = [ 100000.0, 200000.0,]\n"
+                                          "speed = [ 0.0, 1000.0,]")
+    table = tmp_path / "table.toml"
+    table.write_text(head + text[cut:])
+    with pytest.warns(BladeshaftWarning, match=r"axial coefficients \['kzz'\] .*dropped: kzz "
+                                               r"varies along the table, a bearing's is a "
+                                               r"constant"):
+        rotor = read_ross(table)
+    assert rotor.bearings[0].kzz == 0.0 and rotor.bearings[1].kzz == 1e5
+
+
+AXIAL_TORSION = json.loads((DATA / "axial_torsion.json").read_text())
+
+
+def ross_axial_torsional(speed_index: int) -> np.ndarray:
+    """ROSS's axial and torsional eigenvalues (Im > 0) at one speed, by frequency."""
+    lam = np.concatenate([np.array(ref[speed_index]["real"])
+                          + 1j * np.array(ref[speed_index]["imag"])
+                          for ref in (AXIAL_TORSION["axial_eigenvalues"],
+                                      AXIAL_TORSION["torsional_eigenvalues"])])
+    return lam[np.argsort(lam.imag)]
+
+
+def test_a_read_rotor_s_axial_and_torsional_modes_are_ross_s():
+    """The shaft line with ROSS's thrust bearing (kzz = 5e8 N/m, czz = 2e3 N s/m), saved by
+    ROSS (``axial_torsion_rotor.toml``) and read here: its torsional/axial matrices and
+    modes are ROSS's own (``axial_torsion.json``, the same rotor's ``z, theta`` blocks and
+    ``run_modal`` eigenvalues); the reader used to drop kzz, czz, and the lowest axial mode
+    (2780 rad/s, the shaft line on the thrust bearing) was a free translation."""
+    from bladeshaft.torsional_axial import assemble_torsional_axial, torsional_axial_modes
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rotor = read_ross(DATA / "axial_torsion_rotor.toml")
+    assert [(b.kzz, b.czz) for b in rotor.bearings] == [(5e8, 2e3), (0.0, 0.0)]
+    for k, speed in enumerate(AXIAL_TORSION["speeds_rad_s"]):
+        mat = assemble_torsional_axial(rotor, speed)
+        for key, mine in (("mass", mat.mass), ("stiffness", mat.stiffness),
+                          ("damping", mat.damping)):
+            theirs = np.array(AXIAL_TORSION[key])
+            # measured 1.9e-16 (mass), 1.3e-16 (stiffness), 0 (damping) of the largest
+            assert np.abs(mine - theirs).max() <= 1e-14 * np.abs(theirs).max(), key
+        lam = torsional_axial_modes(mat).eigenvalues
+        lam = lam[lam.imag > 1e-6]
+        lam = lam[np.argsort(lam.imag)]
+        expected = ross_axial_torsional(k)
+        assert lam.size == expected.size == 13  # 7 axial, 6 torsional (the free twist out)
+        # measured 9.9e-14 of the lowest |lambda| (undamped twists: compare |difference|)
+        assert np.abs(lam - expected).max() <= 1e-11 * np.abs(expected).min()
+
+
+def test_a_ross_model_file_solves_the_ross_thrust_bearing_or_warns_it_is_unused(tmp_path):
+    from bladeshaft.inputs import load_model
+    from bladeshaft.torsional_axial import assemble_torsional_axial, torsional_axial_modes
+
+    shutil.copy(DATA / "axial_torsion_rotor.toml", tmp_path / "rotor.toml")
+    path = tmp_path / "model.toml"
+    text = ('[shaft]\nkind = "ross"\nfile = "rotor.toml"\n\n[analysis]\n'
+            "speeds_rad_s = [0.0, 500.0]\n")
+    path.write_text(text)
+    with pytest.warns(BladeshaftWarning, match=r"thrust coefficients bearing 'Bearing_0' "
+                                               r"\(kzz, czz\) act on the axial motion only: "
+                                               r"unused with analysis.motion = 'lateral'"):
+        load_model(path)
+    path.write_text(text + 'motion = "torsional_axial"\n')
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rotor = load_model(path).rotor
+    lam = torsional_axial_modes(assemble_torsional_axial(rotor, 500.0)).eigenvalues
+    lam = lam[lam.imag > 1e-6]
+    expected = ross_axial_torsional(1)
+    assert np.abs(lam[np.argsort(lam.imag)] - expected).max() <= 1e-11 * np.abs(expected).min()
 
 
 # -- hostile files ------------------------------------------------------------------------

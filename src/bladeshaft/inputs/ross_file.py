@@ -31,8 +31,11 @@ classes below are known, everything else is refused by name). What maps to what:
     ``interpolation`` (``"pchip"`` or ``"linear"``) and ``outside = "extrapolate"``: ROSS
     extrapolates its tables linearly from the end slopes beyond their axes (it warns),
     and so does the rotor read here, so the two models agree everywhere. The axial
-    coefficients ``kzz, czz, mzz`` act on ``z`` alone, decoupled from the lateral motion
-    of these rotors: nonzero ones are dropped with a :class:`BladeshaftWarning`.
+    coefficients ``kzz, czz`` (on ``z`` alone, decoupled from the lateral motion of these
+    rotors) become the bearing's thrust stiffness and damping ``Bearing.kzz``, ``czz``,
+    which only the torsional/axial family sees (:mod:`bladeshaft.torsional_axial`); they
+    are constants there, so one that varies along the table's axes is dropped with a
+    :class:`BladeshaftWarning`, as is a nonzero ``mzz`` (a bearing has no axial mass).
     A table against whirl frequency is evaluated as the analysis says: ROSS's ``run_modal``
     default (frequency = speed) is bladeshaft's ``bearing_frequency = "synchronous"``, its
     ``matched_whirl=True`` bladeshaft's default ``"matched"``.
@@ -456,11 +459,18 @@ def _bearing(data: dict, what: str, first: int, n_stations: int, taken: set) -> 
             raise ModelError(f"{what}: {key} has shape {table.shape}; its axes (speed, "
                              f"frequency) make {shape or (1,)}")
         values[key] = table
-    dropped = [k for k in _AXIAL if np.any(values[k] != 0.0)]
+    # kzz, czz: the thrust bearing's constants (Bearing.kzz, czz); what they cannot carry,
+    # a table that varies or an axial mass, is named (the axial model would miss it)
+    thrust = {k: float(values[k].ravel()[0]) for k in ("kzz", "czz")
+              if np.all(values[k] == values[k].ravel()[0])}
+    dropped = [k for k in _AXIAL if np.any(values[k] != 0.0) and k not in thrust]
     if dropped:
-        warnings.warn(f"{what}: the axial coefficients {dropped} act on z alone, which the "
-                      "lateral model does not have (it decouples from the lateral motion of "
-                      "these rotors): dropped", BladeshaftWarning, stacklevel=4)
+        why = "; ".join(("a bearing has no axial mass" if k == "mzz" else
+                         f"{k} varies along the table, a bearing's is a constant")
+                        for k in dropped)
+        warnings.warn(f"{what}: the axial coefficients {dropped} (on z alone, the "
+                      f"torsional/axial model's) are dropped: {why}", BladeshaftWarning,
+                      stacklevel=4)
     name = part_name(data.get("tag", "bearing"), taken)
     taken.add(name)
     # an axis of one point is no axis: ROSS holds its one value everywhere along it
@@ -485,7 +495,7 @@ def _bearing(data: dict, what: str, first: int, n_stations: int, taken: set) -> 
     if tabulated:
         options.update(interpolation=interpolation, outside="extrapolate")
     try:
-        return Bearing(station, **lateral, **options, name=name)
+        return Bearing(station, **lateral, **options, **thrust, name=name)
     except ModelError as exc:
         raise ModelError(f"{what}: {exc}") from None
 

@@ -15,7 +15,8 @@ global ``M``, ``K``, ``C`` (frequency 0) restricted to the axial and torsional c
 coordinates hold > 99.9 % of the squared displacement, at 0 and 500 rad/s, split into
 axial (``z`` share > 99.9 %) and torsional (``theta`` share > 99.9 %), and every eigenvalue
 of the six-DOF model with ``Im > 0`` (lateral, axial and torsional together, unfiltered:
-the test that the families decouple). The data are ROSS's
+the test that the families decouple). Also ``axial_torsion_rotor.toml``, the rotor as
+``Rotor.save`` writes it (read by ``bladeshaft.io.read_ross``). The data are ROSS's
 output; ROSS 3.2.0's licence is ``LICENSE`` beside this file.
 """
 
@@ -74,6 +75,8 @@ def main() -> None:
            "torsional_eigenvalues": modes["torsional"], "all_eigenvalues": every}
     path = Path(__file__).with_name("axial_torsion.json")
     path.write_text(json.dumps(out, indent=1) + "\n")
+    # the rotor itself, as ROSS saves it: read by bladeshaft's ROSS reader (kzz, czz kept)
+    rotor.save(Path(__file__).with_name("axial_torsion_rotor.toml"))
     print(f"wrote {path}: {[len(e['real']) for e in modes['axial']]} axial, "
           f"{[len(e['real']) for e in modes['torsional']]} torsional modes per speed")
 
