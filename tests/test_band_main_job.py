@@ -92,6 +92,9 @@ def test_default_band_is_every_mode_an_engine_order_line_can_cross(tmp_path):
     assert methods[0] == methods[-1] == "argument principle"
 
 
+@pytest.mark.slow  # two main jobs, about 12 s: the band = dense physics is
+# tests/test_band.py's (test_band_is_the_lowest_modes_of_the_full_model), the main job's
+# band path test_default_band_is_every_mode_an_engine_order_line_can_cross
 def test_n_modes_band_and_dense_solver_in_the_model_file(tmp_path):
     banded = write_model(tmp_path, "n_modes = 10")
     analyze(banded, tmp_path / "band", plots=False)

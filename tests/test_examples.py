@@ -33,6 +33,14 @@ E3_ND1_HZ = [80.08, 218.1, 334.3, 540.8, 854.4, 959.8]
 
 NAMES = ["lumped_fan", "e3_fan"]
 
+# The examples' full main jobs with plots (about 22 s for these two, 20 s for the two-stage
+# example) run in CI's slow pass: the default pass still runs lumped_fan and two_stage's
+# main jobs end to end (tests/test_reliability.py::test_shipped_examples_verify, every
+# eigenpair and response verified) and the README's first command runs e3_fan in CI; the
+# physics asserted here is covered by faster tests of its own (the closed-form overhung
+# rotor: tests/test_rigid_rotor.py; the responses: tests/test_response_*.py)
+SLOW_JOB = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def jobs(tmp_path_factory):
@@ -46,7 +54,7 @@ def jobs(tmp_path_factory):
     return out
 
 
-@pytest.fixture(params=NAMES)
+@pytest.fixture(params=[pytest.param(n, marks=SLOW_JOB) for n in NAMES])
 def main_job(request, jobs):
     return (request.param, *jobs[request.param])
 
@@ -99,6 +107,7 @@ def test_convergence_in_pairs_is_monotone(main_job):
             assert np.all(table[n, : 2 * n] <= table[n - 1, : 2 * n] * (1 + 1e-9))
 
 
+@SLOW_JOB
 def test_e3_fan_meets_its_documented_figures(jobs):
     """The hub-clamped ND = 1 frequencies and the 4EO margin at 400 rad/s of the E3-like fan.
 
@@ -145,6 +154,7 @@ def two_stage(tmp_path_factory):
             load_model(model, cache_dir=tmp / "cache"))
 
 
+@SLOW_JOB
 def test_two_stage_main_job(two_stage):
     doc, out, spec = two_stage
     assert np.shape(doc["frequency_hz"]) == (61, 12)  # [analysis] n_modes = 12 of 56
@@ -175,6 +185,7 @@ def test_two_stage_main_job(two_stage):
                                      "rigid disks, flexible shaft"}
 
 
+@SLOW_JOB
 def test_two_stage_critical_speeds_lie_inside_the_map_of_the_bearing_stiffness(two_stage):
     """The critical speed map replaces both bearings by one undamped stiffness ``k``; the
     example's bearings (rear 2e8 N/m, front 1e8 N/m) lie between ``k = 1e8`` and ``2e8`` on
@@ -208,6 +219,7 @@ def _complex(doc, key, station):
             * np.exp(1j * np.array(doc[f"{key}_phase_rad"])[:, j]))
 
 
+@SLOW_JOB
 def test_two_stage_unbalance_response_balances_its_energy(two_stage):
     """Energy balance of the steady unbalance response, every one of the 121 speeds, from
     response.json alone: the power of the unbalance forces ``<x' . f> = 1/2 Re(F conj(i W
@@ -238,6 +250,7 @@ def test_two_stage_unbalance_response_balances_its_energy(two_stage):
     assert set(np.ravel(doc["whirl"])[3:]) == {"forward"}  # at rest: no orbit
 
 
+@SLOW_JOB
 def test_two_stage_blade_bounds_are_the_disk_frame_peaks(two_stage):
     """At the unbalance peak (320 rad/s): the response is the direct solve of the dynamic
     stiffness ``(K - W^2 M + i W C) x = F`` formed here, and the blade bounds are the peaks
@@ -306,6 +319,7 @@ def test_two_stage_blade_bounds_are_the_disk_frame_peaks(two_stage):
         assert np.cos(np.pi / disk.n_blades) <= blades / blade.tip_amplitude_m[0] <= 1 + 1e-12
 
 
+@SLOW_JOB
 def test_two_stage_forced_response(two_stage):
     """The README's forced response of the two-stage example: the unbalance peak at the
     forward fan critical, the fan's blades, the crossing table of the operating range.
@@ -361,6 +375,7 @@ def test_two_stage_forced_response(two_stage):
         assert (out / name).exists(), name
 
 
+@SLOW_JOB
 def test_two_stage_fan_critical_speeds_against_a_rigid_overhung_fan(two_stage):
     """Estimate: the fan as a rigid body on the static stiffness of the massless shaft and
     its (undamped) bearings at the fan station, whirling synchronously: in the (u, phi_y)
@@ -502,6 +517,7 @@ def _markdown_table(text: str, header_start: str) -> list[list[str]]:
     return rows
 
 
+@SLOW_JOB
 def test_readme_shows_the_report_tables_of_the_two_stage_example(two_stage):
     """The README's critical speed, response peak and bearing load tables are the two-stage
     report's, cell for cell (what a reader of the README sees is what the run writes)."""

@@ -577,6 +577,9 @@ def test_the_band_solver_sees_the_rotor_damping_as_the_dense_one():
             "rotor_example_with_damping"][0]
 
 
+@pytest.mark.slow  # about 24 s (two tracked sweeps, one matched); the same ROSS modes are
+# checked by test_lateral_modes_match_ross[shaftline_example], campbell's matched and
+# synchronous whirl against ROSS by tests/test_matched_whirl.py
 def test_campbell_of_a_ross_rotor_with_a_whirl_frequency_table():
     """The shaft-line rotor's seal is tabulated against whirl frequency: ROSS's ``run_modal``
     default (stored) evaluates it at the speed, which is ``campbell(...,

@@ -45,6 +45,13 @@ def whirl(tracked: Tracked, mass) -> np.ndarray:
 
 
 # ---------------------------------------------------------------- anisotropic veerings
+# The 4001-speed references of the anisotropic and isotropic fan sweeps (25 s and 18 s)
+# run in CI's slow pass with the tests on them; the default pass keeps the same checks on
+# faster models: the veering of the issue (veering_412), the isotropic truss's crossings
+# (test_isotropic_truss_crossings_where_the_anisotropic_one_veers), the model problems.
+SLOW_REFERENCE = pytest.mark.slow
+
+
 @pytest.fixture(scope="module")
 def aniso():
     """8-sector truss disk (its 6 lowest ND = 1 pairs, 16 DOFs) on a support 1.5 times
@@ -53,6 +60,7 @@ def aniso():
     return memo, track(memo, FINE)
 
 
+@SLOW_REFERENCE
 def test_anisotropic_model_is_conservative_and_hard_for_the_old_tracker(aniso):
     memo, fine = aniso
     assert np.all(fine.eigenvalues.real == 0)  # Hermitian solve: the rank argument holds
@@ -62,6 +70,7 @@ def test_anisotropic_model_is_conservative_and_hard_for_the_old_tracker(aniso):
 
 
 @pytest.mark.parametrize("n", [41, 101, 401])
+@SLOW_REFERENCE
 def test_coarse_curves_equal_fine_curves_at_shared_points(aniso, n):
     memo, fine = aniso
     speeds, rows = shared(n)
@@ -71,6 +80,7 @@ def test_coarse_curves_equal_fine_curves_at_shared_points(aniso, n):
     assert coarse.n_inserted > 0 and not coarse.unresolved
 
 
+@SLOW_REFERENCE
 def test_nonuniform_subsets_give_the_same_curves(aniso):
     memo, fine = aniso
     rng = np.random.default_rng(9)
@@ -80,6 +90,7 @@ def test_nonuniform_subsets_give_the_same_curves(aniso):
         assert differing(sub.eigenvalues, fine.eigenvalues[rows]) == 0, size
 
 
+@SLOW_REFERENCE
 def test_anisotropic_branches_keep_their_rank(aniso):
     """No crossings in a generic Hermitian family: curve j is the j-th frequency."""
     _, fine = aniso
@@ -170,6 +181,7 @@ def fan():
 
 
 @pytest.mark.parametrize("n", [41, 101])
+@SLOW_REFERENCE
 def test_isotropic_crossings_stay_crossings(fan, n):
     memo, fine = fan
     speeds, rows = shared(n)
@@ -204,8 +216,8 @@ def test_isotropic_truss_crossings_where_the_anisotropic_one_veers():
     assert len(coarse.crossings) >= 10
 
 
-def test_rest_point_repeated_roots_split_like_the_first_nonzero_speed(fan):
-    memo, _ = fan
+def test_rest_point_repeated_roots_split_like_the_first_nonzero_speed():
+    memo = MemoSolver(fan_rotor())  # not the fan fixture: its fine sweep is not needed
     rest = memo.solutions([0.0])[0].eigenvalues
     assert np.allclose(rest[0::2], rest[1::2], rtol=1e-12)  # every pair is double at rest
     ends = []

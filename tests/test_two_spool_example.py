@@ -26,6 +26,12 @@ from bladeshaft.inputs import load_model
 MODEL = Path(__file__).parents[1] / "examples" / "two_spool" / "model.toml"
 
 
+# the full main job (about 12 s) runs in CI's slow pass; the default pass keeps the dense
+# direct solve of the response below and the coupled band = dense solve of
+# tests/test_spools.py (test_band_solver_equals_dense_on_a_coupled_rotor)
+SLOW_JOB = pytest.mark.slow
+
+
 @pytest.fixture(scope="module")
 def job(tmp_path_factory):
     out = tmp_path_factory.mktemp("two_spool") / "out"
@@ -33,6 +39,7 @@ def job(tmp_path_factory):
     return out, json.loads((out / "results.json").read_text())
 
 
+@SLOW_JOB
 def test_two_spool_main_job(job):
     out, doc = job
     assert doc["status"] == "complete" and not doc["any_unstable"]
@@ -56,6 +63,7 @@ def test_two_spool_main_job(job):
     assert {c["shaft"] for c in doc["critical_speeds"]} == {"lp", "hp"}
 
 
+@SLOW_JOB
 def test_two_spool_band_solve_against_a_dense_state_space_solve(job):
     """The main job's band frequencies at 0, 210 and 420 rad/s are eigenvalues of the
     coupled matrices (a dense state-space solve written here): 1e-9 relative."""
@@ -83,6 +91,7 @@ def test_two_spool_band_solve_against_a_dense_state_space_solve(job):
     assert worst < 1e-9
 
 
+@SLOW_JOB
 def test_two_spool_unbalance_response(job):
     out, doc = job
     summary = {r["shaft"]: r for r in doc["spool_unbalance_response"]}

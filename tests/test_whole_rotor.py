@@ -156,8 +156,9 @@ def test_free_free_rotor_has_exact_rigid_body_modes(disk):
 
 @pytest.mark.parametrize("positions, station", [
     (np.array([0.0, 0.2, 0.45, 0.7]), 3),   # the fan at the free end of a short shaft
-    (np.linspace(0.0, 1.2, 9), 4),          # at midspan of the two-stage example's shaft
-    (np.linspace(0.0, 1.2, 9), 0),          # at the other end
+    # the same defective double zero on a longer shaft: 12 s and 22 s, CI's slow pass
+    pytest.param(np.linspace(0.0, 1.2, 9), 4, marks=pytest.mark.slow),  # midspan
+    pytest.param(np.linspace(0.0, 1.2, 9), 0, marks=pytest.mark.slow),  # the other end
 ])
 def test_free_free_rotor_with_a_rigid_fan_is_tracked(positions, station):
     """Class 2 of issue 19: the main job's uncoupled 'every disk rigid' rotor of a beam shaft
