@@ -125,8 +125,10 @@ def test_truncated_npz_is_damaged_not_silent(tmp_path):
      r"nested too deeply|shaft.stiffness"),
     (MODEL.replace("EI = 5.6e6", "EI = 1e308").replace("length = 0.889", "length = 1e-100"),
      r"shaft.length = 1e-100 m; it must lie in \[1e-06, 10000\] m"),  # issue 19's bounds
-    (MODEL.replace("[0.0, 100.0, 200.0]", "[0.0, 1e200]"), r"speed 1e\+200 rad/s makes the "
-                                                           r"matrices overflow"),
+    # the spin-speed bound refuses it now, before the rotor is built (the matrices'
+    # overflow, which named it before, is tested through the Python API below)
+    (MODEL.replace("[0.0, 100.0, 200.0]", "[0.0, 1e200]"),
+     r"analysis.speeds_rad_s\[1\] = 1e\+200 rad/s; at most 1e\+06 rad/s"),
 ])
 def test_extreme_or_malformed_files_end_in_one_line(tmp_path, capsys, text, message):
     path = _model(tmp_path, text=text)
@@ -136,6 +138,16 @@ def test_extreme_or_malformed_files_end_in_one_line(tmp_path, capsys, text, mess
     import re
 
     assert re.search(message, err), err
+
+
+def test_a_speed_that_overflows_the_matrices_is_named_in_the_python_api():
+    """1e200 rad/s: Omega^2 overflows. The model file refuses the speed first (the
+    spin-speed bound); the Python API names the overflow."""
+    from bladeshaft import Rotor, Shaft, assemble
+
+    rotor = Rotor(load_disk_npz(FAN).truncated(2), Shaft.cantilever(5.6e6, 0.889))
+    with pytest.raises(ModelError, match=r"speed 1e\+200 rad/s makes the matrices overflow"):
+        assemble(rotor, 1e200)
 
 
 @pytest.mark.parametrize("out", ["{file}/sub", "{file}"])
