@@ -134,11 +134,11 @@ def check_speeds(values, *, name: str, unit: str = "rad/s", ratio: float = 1.0,
         What ``ratio`` is, named in the message (``[[shaft]] #2 ('hp').speed_ratio = 1e9
         times``).
     """
-    speeds = np.abs(np.atleast_1d(np.asarray(values, dtype=float))).ravel()
+    speeds = np.atleast_1d(np.asarray(values, dtype=float)).ravel()
     if not speeds.size:
         return
     to_rad_s = RAD_S_PER_RPM if unit == "rpm" else 1.0
-    spin = speeds * to_rad_s * abs(ratio)
+    spin = np.abs(speeds) * to_rad_s * abs(ratio)  # either sense of spin
     i = int(np.argmax(spin))
     if not spin[i] > MAX_SPEED_RAD_S:  # NaN is the field's own validation's
         return
