@@ -25,6 +25,10 @@ and, exactly as for ND = 1 (theory note, section 2), the rotating-frame matrices
 stiffness (``B_theta^T P B_theta = Ip`` cancels it) and ``w`` couples only through the mass
 (``sum m psi_n . e_z``: the umbrella modes). ``K_sigma`` is the modes' geometric stiffness
 per ``Omega^2`` when the set carries one (:func:`bladeshaft.truss.hub_fixed_nd0_modes`).
+
+With a consistent scalar mass matrix ``Mc`` (a finite-element disk: the FE generator, the
+ANSYS importer) every ``sum m a . b`` above is the bilinear form ``sum_pq Mc_pq a_p . b_q``,
+as for ND = 1 (:mod:`bladeshaft.integrals`): ``Ip = sum_pq Mc_pq (P Q_p) . (P Q_q)``.
 """
 
 from __future__ import annotations
@@ -32,9 +36,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.sparse as sp
 
 from ._validate import as_array, readonly
 from .errors import ModelError
+from .integrals import mass_form
 
 __all__ = ["ND0_HUB_DOFS", "ZeroNodalDiameterModes", "nd0_integrals"]
 
@@ -50,7 +56,8 @@ def _s(a: np.ndarray) -> np.ndarray:
     return out
 
 
-def nd0_integrals(nodes: np.ndarray, mass: np.ndarray, modes: np.ndarray) -> dict:
+def nd0_integrals(nodes: np.ndarray, mass: np.ndarray, modes: np.ndarray, *,
+                  mass_matrix: sp.sparray | None = None) -> dict:
     """The speed-independent integrals (module docstring) on ``(w, theta_z, q_1, ...)``.
 
     Parameters
@@ -61,6 +68,9 @@ def nd0_integrals(nodes: np.ndarray, mass: np.ndarray, modes: np.ndarray) -> dic
         Lumped point masses [kg].
     modes : (P, 3, b) array
         The ND = 0 mode shapes (unit modal mass) [m per unit coordinate].
+    mass_matrix : (P, P) sparse array, optional
+        Consistent scalar mass [kg]; given, every integral is its bilinear form and
+        ``mass`` is not used.
 
     Returns
     -------
@@ -68,6 +78,8 @@ def nd0_integrals(nodes: np.ndarray, mass: np.ndarray, modes: np.ndarray) -> dic
         ``mass``, ``gyroscopic`` (``G_r = 2 Omega * gyroscopic``) and ``softening``
         (``Kc_r = Omega^2 * softening``), each ``(2 + b, 2 + b)``.
     """
+    if mass_matrix is not None:
+        return _consistent_integrals(nodes, mass_matrix, modes)
     p = nodes.shape[0]
     b = modes.shape[2]
     fields_ = np.zeros((p, 3, 2 + b))
@@ -92,9 +104,63 @@ def nd0_integrals(nodes: np.ndarray, mass: np.ndarray, modes: np.ndarray) -> dic
             "softening": 0.5 * (softening + softening.T)}
 
 
+def _hub_fields(nodes: np.ndarray, modes: np.ndarray) -> np.ndarray:
+    """``B`` (P, 3, 2 + b): unit ``w``, the twist field ``e_z x Q``, then the modes."""
+    out = np.zeros((nodes.shape[0], 3, 2 + modes.shape[2]))
+    out[:, 2, 0] = 1.0
+    out[:, :, 1] = _s(nodes[:, :, None])[:, :, 0]
+    out[:, :, 2:] = modes
+    return out
+
+
+def _consistent_integrals(nodes: np.ndarray, mass_matrix, modes: np.ndarray) -> dict:
+    """:func:`nd0_integrals` with the consistent mass: each ``sum m`` its bilinear form."""
+    fields_ = _hub_fields(nodes, modes)
+    planar = fields_.copy()
+    planar[:, 2] = 0.0
+    pq = nodes.copy()
+    pq[:, 2] = 0.0
+    b = modes.shape[2]
+    hessian = np.zeros((2 + b, 2 + b))
+    hessian[1, 1] = -float(mass_form(mass_matrix, pq[:, :, None], pq[:, :, None])[0, 0])
+    cross = mass_form(mass_matrix, pq[:, :, None], _s(modes))[0]
+    hessian[1, 2:] = cross
+    hessian[2:, 1] = cross
+    mass_ = mass_form(mass_matrix, fields_, fields_)
+    gyro = mass_form(mass_matrix, fields_, _s(fields_))
+    softening = -(mass_form(mass_matrix, fields_, planar) + hessian)
+    gyro = 0.5 * (gyro - gyro.T)          # skew by construction; remove round-off
+    return {"mass": 0.5 * (mass_ + mass_.T), "gyroscopic": gyro,
+            "softening": 0.5 * (softening + softening.T)}
+
+
+def _checked_mass_matrix(value, p: int, total: float) -> sp.csr_array:
+    """The consistent scalar mass of a set, checked.
+
+    Sparse, ``P x P``, finite, symmetric, and of the lumped masses' total (both describe
+    the same disk).
+    """
+    try:
+        mm = sp.csr_array(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ModelError(f"nd0.mass_matrix must be a sparse matrix; {exc}") from None
+    if mm.shape != (p, p):
+        raise ModelError(f"nd0.mass_matrix must have shape {p}x{p} (one row per point); got "
+                         f"{mm.shape}")
+    if not np.all(np.isfinite(mm.data)):
+        raise ModelError("nd0.mass_matrix must be finite")
+    scale = abs(mm).max() if mm.nnz else 0.0
+    if mm.nnz and abs(mm - mm.T).max() > 1e-9 * scale:
+        raise ModelError("nd0.mass_matrix must be symmetric")
+    if not abs(float(mm.sum()) - total) <= 1e-9 * max(total, 1e-300):
+        raise ModelError(f"nd0.mass_matrix weighs {float(mm.sum()):.9g} kg, the point masses "
+                         f"(nd0.mass) {total:.9g} kg: they must describe the same disk")
+    return mm
+
+
 @dataclass(frozen=True, eq=False)
 class ZeroNodalDiameterModes:
-    """The hub-clamped, nonrotating ND = 0 modes of a lumped bladed disk.
+    """The hub-clamped, nonrotating ND = 0 modes of a bladed disk (lumped or consistent mass).
 
     Parameters
     ----------
@@ -110,6 +176,12 @@ class ZeroNodalDiameterModes:
     geometric : (b, b) array, optional
         Geometric (centrifugal) stiffness of the modes per ``Omega^2`` [1/rad^2 ... at unit
         modal mass]; symmetric.
+    mass_matrix : (P, P) sparse array, optional
+        Consistent scalar mass [kg] of a finite-element disk (the same matrix as its
+        :class:`~bladeshaft.disk.BladedDisk`'s ``mass_matrix``, of the same total as
+        ``mass``): given, the unit modal mass is ``psi^T (Mc x I_3) psi = 1`` and every
+        integral is its bilinear form (module docstring); ``mass`` then serves the
+        disk-identity check of :class:`~bladeshaft.model.MountedDisk` only.
 
     Attributes
     ----------
@@ -122,6 +194,7 @@ class ZeroNodalDiameterModes:
     modes: np.ndarray
     frequencies_hz: np.ndarray
     geometric: np.ndarray | None = None
+    mass_matrix: sp.sparray | None = None
     integrals: dict = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -133,11 +206,19 @@ class ZeroNodalDiameterModes:
         b = modes.shape[2]
         freqs = as_array(self.frequencies_hz, name="nd0.frequencies_hz", shape=(b,),
                          nonnegative=True)
-        norms = np.einsum("p,pin,pin->n", mass, modes, modes)
+        mm = None
+        if self.mass_matrix is not None:
+            mm = _checked_mass_matrix(self.mass_matrix, p, float(np.sum(mass)))
+            norms = np.diag(mass_form(mm, modes, modes))
+            rule = "psi^T (Mc x I_3) psi = 1"
+        else:
+            norms = np.einsum("p,pin,pin->n", mass, modes, modes)
+            rule = "sum m |psi|^2 = 1"
         bad = np.flatnonzero(np.abs(norms - 1.0) > 1e-8)
         if bad.size:
-            raise ModelError(f"nd0.modes must have unit modal mass (sum m |psi|^2 = 1); mode "
+            raise ModelError(f"nd0.modes must have unit modal mass ({rule}); mode "
                              f"{int(bad[0]) + 1} has {norms[bad[0]]:.9g}")
+        set_(self, "mass_matrix", mm)
         if self.geometric is not None:
             geo = as_array(self.geometric, name="nd0.geometric", shape=(b, b))
             if not np.allclose(geo, geo.T, rtol=1e-9, atol=1e-12 * max(np.abs(geo).max(), 1)):
@@ -146,7 +227,7 @@ class ZeroNodalDiameterModes:
         for key, value in (("nodes", nodes), ("mass", mass), ("modes", modes),
                            ("frequencies_hz", freqs)):
             set_(self, key, readonly(value))
-        ints = nd0_integrals(nodes, mass, modes)
+        ints = nd0_integrals(nodes, mass, modes, mass_matrix=mm)
         set_(self, "integrals", {k: readonly(v) for k, v in ints.items()})
 
     @property
@@ -163,4 +244,4 @@ class ZeroNodalDiameterModes:
         """The first ``n_modes`` modes."""
         geo = None if self.geometric is None else self.geometric[:n_modes, :n_modes]
         return ZeroNodalDiameterModes(self.nodes, self.mass, self.modes[:, :, :n_modes],
-                                      self.frequencies_hz[:n_modes], geo)
+                                      self.frequencies_hz[:n_modes], geo, self.mass_matrix)
