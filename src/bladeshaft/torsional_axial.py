@@ -136,7 +136,12 @@ def _rigid_body_modes(keep: np.ndarray, n_stations: int,
     spin softening cancels, theory note section 12; the solver needs ``K N = 0`` only.)
     """
     modes = []
-    scale_k = max(float(np.abs(stiffness).max()), 1.0)
+    # measured against the stiffness acting on the station coordinates (shaft, bearings,
+    # couplings, the disks' hub terms), not the whole K: the ND = 0 modes' own modal
+    # stiffnesses (2 pi f)^2 of an FE disk reach 1e13 and would make a weak torsional
+    # spring look like none
+    stations = int(np.count_nonzero(keep[:2 * n_stations]))
+    scale_k = max(float(np.abs(stiffness[:, :stations]).max(initial=0.0)), 1.0)
     for offset in (0, 1):
         r = np.zeros(keep.size)
         r[offset:2 * n_stations:2] = 1.0
