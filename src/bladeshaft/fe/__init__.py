@@ -9,7 +9,7 @@ geometric stiffness), :mod:`~bladeshaft.fe.disk` (the core's modal input),
 one call).
 """
 
-from .disk import build_disk, nodal_diameter_frequencies, strip_breakdowns
+from .disk import build_disk, build_nd0, nodal_diameter_frequencies, strip_breakdowns
 from .generated import check_sector_size, generate_disk, sector_dofs
 from .geometry import (
     TITANIUM_TI6AL4V,
@@ -24,6 +24,7 @@ from .interference import InterferenceDiagram, nodal_diameter_campbell
 
 __all__ = [
     "build_disk",
+    "build_nd0",
     "generate_disk",
     "check_sector_size",
     "sector_dofs",

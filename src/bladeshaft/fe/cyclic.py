@@ -1,4 +1,4 @@
-"""Cyclic-symmetry sector solve and expansion of ND = 1 modes to the full annulus.
+"""Cyclic-symmetry sector solve and expansion of ND = 1 (and ND = 0) modes to the full annulus.
 
 Harmonic index (nodal diameter) ``k``: the DOFs of the right cyclic face
 (``theta = beta``) are eliminated by
@@ -56,6 +56,7 @@ __all__ = [
     "full_annulus",
     "expand_harmonic",
     "expand_nd1_pairs",
+    "expand_nd0_modes",
     "sector_shift",
 ]
 
@@ -498,4 +499,37 @@ def expand_nd1_pairs(
         err = np.abs(shifted - expected).max() / np.abs(out[i, 0]).max()
         if err > 1e-8:
             raise ModelError(f"ND = 1 mode {i}: pair orientation check failed ({err:.3g})")
+    return out
+
+
+def expand_nd0_modes(
+    sector: CyclicSector, annulus: FullAnnulus, modes: HarmonicModes
+) -> np.ndarray:
+    """Real full-annulus fields of the ND = 0 (harmonic index 0) sector modes.
+
+    Copy ``j`` carries ``R(j beta) u`` (:func:`expand_harmonic` at ``k = 0``); each field
+    is scaled to unit full-annulus modal mass ``phi^T kron(M_s, I_3) phi = 1`` and checked
+    sector-invariant (rotating the deformed assembly by ``+beta`` leaves it unchanged;
+    :class:`ModelError` if not): the ND = 0 modes are single modes, the same in every
+    sector.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(b, N P_u, 3)``.
+    """
+    if modes.nodal_diameter != 0:
+        raise ModelError(f"modes must be of nodal diameter 0; got {modes.nodal_diameter}")
+    out = np.empty((modes.shapes.shape[0], annulus.nodes.shape[0], 3))
+    for i, shape in enumerate(modes.shapes):
+        u = expand_harmonic(sector, annulus, shape, 0)
+        # the k = 0 problem is real: the phase rule of solve_harmonic leaves u real
+        if np.abs(u.imag).max() > 1e-12 * np.abs(u.real).max():
+            raise ModelError(f"ND = 0 mode {i}: the sector mode is not real")
+        phi = u.real
+        mm = np.einsum("pa,pa->", phi, annulus.scalar_mass @ phi)
+        out[i] = phi / np.sqrt(mm)
+        err = np.abs(sector_shift(annulus, out[i]) - out[i]).max() / np.abs(out[i]).max()
+        if err > 1e-8:
+            raise ModelError(f"ND = 0 mode {i}: sector-invariance check failed ({err:.3g})")
     return out

@@ -43,6 +43,7 @@ from bladeshaft.errors import ModelError, SolverError
 from .cyclic import (
     CyclicSector,
     FullAnnulus,
+    expand_nd0_modes,
     expand_nd1_pairs,
     full_annulus,
     parametric_sector,
@@ -51,8 +52,8 @@ from .cyclic import (
 from .geometry import BladedDiskParams, SectorMesh, _blade_map, refine_grid, sector_mesh
 from .prestress import modal_geometric_stiffness, sector_prestress
 
-__all__ = ["build_disk", "nodal_diameter_frequencies", "blade_point_grid", "blade_strips",
-           "coarse_blade_strips", "strip_breakdowns"]
+__all__ = ["build_disk", "build_nd0", "nodal_diameter_frequencies", "blade_point_grid",
+           "blade_strips", "coarse_blade_strips", "strip_breakdowns"]
 
 
 def blade_point_grid(smesh: SectorMesh, sector: CyclicSector) -> np.ndarray:
@@ -259,6 +260,56 @@ def build_disk(
             smesh, sector, annulus, strip_layers
         )
         step()
+    return out
+
+
+def build_nd0(
+    params: BladedDiskParams,
+    n_modes: int,
+    *,
+    geometric_stiffness: bool = True,
+    lumping: str = "row_sum",
+) -> dict:
+    """The hub-clamped, nonrotating ND = 0 modes of the FE disk, as ``disk.npz`` arrays.
+
+    The clamped sector solved at harmonic index 0 (a real problem: every sector moves
+    alike), expanded to the full annulus in the point order of :func:`build_disk` (same
+    ``params`` and ``lumping``, same points), each mode of unit modal mass against the
+    consistent scalar mass (the ``mass_matrix_*`` arrays of :func:`build_disk`).
+
+    Parameters
+    ----------
+    params
+        Bladed disk parameters.
+    n_modes
+        Number ``b0`` of ND = 0 modes (the lowest).
+    geometric_stiffness
+        Also return ``nd0_geometric_stiffness``: ``Psi^T kron(K_sigma, I_3) Psi`` per
+        ``Omega^2`` of the centrifugal prestress, exactly as for the ND = 1 pairs
+        (:func:`~bladeshaft.fe.prestress.modal_geometric_stiffness`; the scalar
+        ``K_sigma`` is the ``k = 0`` sector's, so the projection is exact). Default True.
+    lumping
+        ``"row_sum"`` (default) or ``"hrz"``, as :func:`build_disk`'s.
+
+    Returns
+    -------
+    dict
+        ``nd0_frequency_hz`` ``(b0,)`` [Hz], ascending; ``nd0_modes`` ``(b0, P, 3)`` [m per
+        unit modal coordinate], zero at the hub points; ``nd0_geometric_stiffness``
+        ``(b0, b0)`` (with ``geometric_stiffness``).
+    """
+    if not isinstance(params, BladedDiskParams):
+        raise ModelError(f"params must be a BladedDiskParams; got {type(params).__name__}")
+    sector = parametric_sector(params)
+    annulus = full_annulus(sector, lumping=lumping)
+    modes = solve_harmonic(sector, 0, n_modes)
+    psi = expand_nd0_modes(sector, annulus, modes)
+    out = {"nd0_frequency_hz": np.array(modes.frequency_hz), "nd0_modes": psi}
+    if geometric_stiffness:
+        _, _, k_sigma = sector_prestress(sector)
+        # (b0, 1, P, 3): one member per mode in modal_geometric_stiffness's pair layout
+        out["nd0_geometric_stiffness"] = modal_geometric_stiffness(annulus, k_sigma,
+                                                                   psi[:, None])
     return out
 
 
