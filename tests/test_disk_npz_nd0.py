@@ -53,7 +53,19 @@ def test_bad_nd0_sets_are_refused_by_name(tmp_path):
     path = save_disk_npz(tmp_path / "shape.npz", bad)
     with pytest.raises(ModelError, match="nd0_modes"):
         load_disk_nd0(path)
+
+
+def test_a_consistent_mass_matrix_normalizes_the_set(tmp_path):
+    """An FE file's set is normalized against its consistent mass (here the lumped masses'
+    own diagonal, so the same integrals to round-off)."""
+    truss = tiny_truss(4, 3)
+    data = lumped.hub_fixed_modes(truss, 1)
+    nd0 = lumped.hub_fixed_nd0_modes(truss)
+    extra = nd0_arrays(nd0)
+    extra["nd0_modes"] = 2.5 * extra["nd0_modes"]          # any normalization
     consistent = {**data, **extra, "mass_matrix": sp.diags(np.asarray(truss.mass)).tocsr()}
-    path = save_disk_npz(tmp_path / "consistent.npz", consistent)
-    with pytest.raises(ModelError, match="consistent mass matrix is not supported"):
-        load_disk_nd0(path)
+    read = load_disk_nd0(save_disk_npz(tmp_path / "consistent.npz", consistent))
+    assert read.mass_matrix is not None
+    for key, value in nd0.integrals.items():
+        np.testing.assert_allclose(read.integrals[key], value, rtol=0,
+                                   atol=1e-12 * np.abs(value).max())

@@ -145,12 +145,15 @@ def save_disk_npz(path: str | Path, data: dict, *, overwrite: bool = False) -> P
 def nd0_from_arrays(arrays: dict, *, source: str = "disk") -> ZeroNodalDiameterModes:
     """The ND = 0 set of a dict in the ``disk.npz`` schema, normalized to unit modal mass.
 
+    With the ``mass_matrix_*`` arrays (an FE disk: the generator's, the ANSYS importer's)
+    the modes are normalized against, and the set's integrals taken with, that consistent
+    mass, as the file's ND = 1 pairs are.
+
     Raises
     ------
     ModelError
-        When the set is absent or incomplete, its shapes do not match the points, a mode
-        has no mass, or the file has a consistent mass matrix (the ND = 0 integrals use the
-        lumped masses: such a file is refused rather than mixed).
+        When the set is absent or incomplete, its shapes do not match the points, or a mode
+        has no mass.
     """
     if "nd0_frequency_hz" not in arrays and "nd0_modes" not in arrays:
         raise ModelError(f"{source}: no ND = 0 set (nd0_frequency_hz, nd0_modes); the "
@@ -159,9 +162,6 @@ def nd0_from_arrays(arrays: dict, *, source: str = "disk") -> ZeroNodalDiameterM
     if missing:
         raise ModelError(f"{source}: the ND = 0 set needs both nd0_frequency_hz and nd0_modes; "
                          f"missing {missing}")
-    if any(k in arrays for k in CSR):
-        raise ModelError(f"{source}: an ND = 0 set with a consistent mass matrix is not "
-                         "supported yet (its integrals use the lumped masses)")
     nodes = as_array(arrays["nodes"], name=f"{source}: nodes", shape=(None, 3))
     p = nodes.shape[0]
     mass = as_array(arrays["mass"], name=f"{source}: mass", shape=(p,), nonnegative=True)
@@ -169,7 +169,17 @@ def nd0_from_arrays(arrays: dict, *, source: str = "disk") -> ZeroNodalDiameterM
                      shape=(None,), nonnegative=True)
     b = freqs.size
     modes = as_array(arrays["nd0_modes"], name=f"{source}: nd0_modes", shape=(b, p, 3))
-    norms = np.einsum("p,npi,npi->n", mass, modes, modes)
+    mass_matrix = None
+    present = [k for k in CSR if k in arrays]
+    if present and len(present) != len(CSR):
+        raise ModelError(f"{source}: the consistent mass matrix needs all of {list(CSR)}")
+    if present:
+        mass_matrix = csr_mass_matrix(*(arrays[k] for k in CSR), p, source=source)
+        norms = np.einsum("npi,npi->n", modes,
+                          (mass_matrix @ modes.transpose(1, 0, 2).reshape(p, -1))
+                          .reshape(p, b, 3).transpose(1, 0, 2))
+    else:
+        norms = np.einsum("p,npi,npi->n", mass, modes, modes)
     if np.any(norms <= 0):
         bad = int(np.flatnonzero(norms <= 0)[0])
         raise ModelError(f"{source}: nd0_modes[{bad}] has no modal mass (zero on every "
@@ -180,7 +190,7 @@ def nd0_from_arrays(arrays: dict, *, source: str = "disk") -> ZeroNodalDiameterM
         geo = as_array(geo, name=f"{source}: nd0_geometric_stiffness", shape=(b, b))
         geo = geo * np.outer(scale, scale)
     shapes = np.moveaxis(modes * scale[:, None, None], 0, -1)      # (P, 3, b)
-    return ZeroNodalDiameterModes(nodes, mass, shapes, freqs, geo)
+    return ZeroNodalDiameterModes(nodes, mass, shapes, freqs, geo, mass_matrix)
 
 
 def load_disk_nd0(path: str | Path) -> ZeroNodalDiameterModes:
