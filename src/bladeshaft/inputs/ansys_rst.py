@@ -27,6 +27,16 @@ extra, imported only when a file is read) and turns its harmonic-index-1 modes i
 6. the hub (the clamped interface of the modal run) is a named node component, or the
    nodes at rest in every kept mode; the modes must vanish there.
 
+With ``nd0=True`` (``[analysis] motion`` not lateral) the harmonic-index-0 result sets are
+read too, every one of them: single real sector modes ``a`` that satisfy ``a_high =
+R(2 pi / N) a_low``; sector ``j`` carries ``R(j beta) a``, scaled ``1 / sqrt(N)`` as
+MAPDL's expansion scales harmonic index 0, checked against the same consistent mass and
+to vanish on the hub found from the harmonic-index-1 modes. They become the ``nd0_*``
+arrays of the schema (:func:`bladeshaft.inputs.disk_npz.nd0_from_arrays`). The file is a
+modal run at rest: it holds no prestress, so the ND = 0 set carries no geometric
+stiffness (no centrifugal stiffening of the ND = 0 modes; spin softening, Coriolis and
+the hub coupling stay), as the ND = 1 pairs of such a file carry none.
+
 Import options (:class:`RstImportOptions`; the ``[disk.import]`` table of a model file)
 --------------------------------------------------------------------------------------
 n_modes : int or None, default None
@@ -89,10 +99,11 @@ from threadpoolctl import threadpool_limits
 
 from .._validate import as_array, as_choice, as_float, as_int
 from ..disk import BladedDisk
+from ..disk_nd0 import ZeroNodalDiameterModes
 from ..errors import BladeshaftWarning, ModelError
 from ..fe.solid_mass import scalar_mass
 from ..symmetry import rotation_z
-from .disk_npz import disk_from_arrays
+from .disk_npz import disk_from_arrays, nd0_from_arrays
 
 __all__ = [
     "ELEMENT_FAMILIES",
@@ -103,6 +114,7 @@ __all__ = [
     "disk_from_sector",
     "import_rst",
     "load_disk_rst",
+    "load_disk_rst_nd0",
     "read_cyclic_rst",
     "rst_disk_arrays",
 ]
@@ -258,6 +270,11 @@ class CyclicSectorResult:
         Unit system label (:data:`UNIT_SYSTEMS`) the file states.
     spin_rad_s : float
         Largest rotational velocity of the modal run over the kept sets (0 at rest).
+    nd0_sets : (K0,) int or None
+        The result sets (0-based) of harmonic index 0, in file order (read with
+        ``nd0=True`` only; ``None`` otherwise).
+    nd0_displacement : (K0, n, 3) float or None
+        Their sector displacements, global Cartesian components.
     """
 
     source: str
@@ -274,6 +291,8 @@ class CyclicSectorResult:
     cyclic_origin: np.ndarray
     units: str
     spin_rad_s: float = 0.0
+    nd0_sets: np.ndarray | None = None
+    nd0_displacement: np.ndarray | None = None
 
 
 def _import_reader(path: Path):
@@ -406,20 +425,50 @@ def _no_harmonic_one(source: str, harmonic) -> ModelError:
                       f"present: {present}); only ND = 1 modes couple with the shaft")
 
 
-def read_cyclic_rst(path: str | Path) -> CyclicSectorResult:
+def _sector_displacements(result, sets, used, source: str):
+    """The sector displacements of result sets ``sets`` at nodes ``used``.
+
+    Returns ``(K, n, 3)`` global components and the largest rotational velocity of those
+    sets [rad/s].
+    """
+    from ansys.mapdl.reader.rst import Result
+
+    displacement = np.empty((sets.size, used.size, 3))
+    spin = 0.0
+    for k, rnum in enumerate(sets):
+        # the base class reads the sector as stored, without the reader's own expansion
+        numbers, values = Result.nodal_solution(result, int(rnum))
+        numbers = np.asarray(numbers, dtype=np.int64)
+        by_number = np.argsort(numbers)
+        numbers, values = numbers[by_number], np.asarray(values)[by_number]
+        pos = np.searchsorted(numbers, used)
+        pos = np.clip(pos, 0, numbers.size - 1)
+        if np.any(numbers[pos] != used):
+            missing = used[numbers[pos] != used][0]
+            raise ModelError(f"{source}: result set {int(rnum) + 1} has no displacement at "
+                             f"node {int(missing)}")
+        displacement[k] = values[pos, :3]
+        info = result.solution_info(int(rnum))
+        spin = max(spin, float(np.linalg.norm([info.get(f"omega_v_{c}", 0.0) or 0.0
+                                               for c in "xyz"])))
+    return displacement, spin
+
+
+def read_cyclic_rst(path: str | Path, *, nd0: bool = False) -> CyclicSectorResult:
     """Read the harmonic-index-1 content of a cyclic modal MAPDL result.
+
+    ``nd0``: also read every result set of harmonic index 0 (``nd0_sets``,
+    ``nd0_displacement``); a file without one is then refused by name.
 
     Raises
     ------
     ModelError
         Missing file, not an .rst, not a cyclic modal result, unsupported elements,
-        no density, or no result set of harmonic index 1.
+        no density, or no result set of harmonic index 1 (with ``nd0``: 0).
     """
     path = Path(path)
     source = str(path)
     result = _open_cyclic_modal(path)
-    from ansys.mapdl.reader.rst import Result
-
     header = reader_header(result, source)
     harmonic = np.asarray(result.harmonic_indices, dtype=np.int64)
     freq = np.asarray(result.time_values, dtype=float)
@@ -450,24 +499,17 @@ def read_cyclic_rst(path: str | Path) -> CyclicSectorResult:
     elements = {name: (np.searchsorted(used, s), d) for name, (s, d) in groups.items()}
     nodes = np.asarray(result.mesh.nodes, dtype=float)[keep, :3]
 
-    displacement = np.empty((sets.size, used.size, 3))
-    spin = 0.0
-    for k, rnum in enumerate(sets):
-        # the base class reads the sector as stored, without the reader's own expansion
-        numbers, values = Result.nodal_solution(result, int(rnum))
-        numbers = np.asarray(numbers, dtype=np.int64)
-        by_number = np.argsort(numbers)
-        numbers, values = numbers[by_number], np.asarray(values)[by_number]
-        pos = np.searchsorted(numbers, used)
-        pos = np.clip(pos, 0, numbers.size - 1)
-        if np.any(numbers[pos] != used):
-            missing = used[numbers[pos] != used][0]
-            raise ModelError(f"{source}: result set {int(rnum) + 1} has no displacement at "
-                             f"node {int(missing)}")
-        displacement[k] = values[pos, :3]
-        info = result.solution_info(int(rnum))
-        spin = max(spin, float(np.linalg.norm([info.get(f"omega_v_{c}", 0.0) or 0.0
-                                               for c in "xyz"])))
+    displacement, spin = _sector_displacements(result, sets, used, source)
+    nd0_sets = nd0_displacement = None
+    if nd0:
+        nd0_sets = np.flatnonzero(harmonic == 0)
+        if nd0_sets.size == 0:
+            present = sorted({int(abs(h)) for h in harmonic})
+            raise ModelError(f"{source}: no mode of harmonic index 0 in the file (harmonic "
+                             f"indices present: {present}); the torsional/axial model "
+                             "(analysis.motion not lateral) needs the disk's ND = 0 modes")
+        nd0_displacement, spin0 = _sector_displacements(result, nd0_sets, used, source)
+        spin = max(spin, spin0)
 
     components = {}
     for name, numbers in (result.node_components or {}).items():
@@ -481,7 +523,8 @@ def read_cyclic_rst(path: str | Path) -> CyclicSectorResult:
         source=source, n_sectors=int(result.n_sector), node_numbers=used, nodes=nodes,
         elements=elements, frequency_hz=freq, harmonic_index=harmonic, sets=sets,
         displacement=displacement, components=components, cyclic_csys=csys,
-        cyclic_origin=origin, units=units, spin_rad_s=spin,
+        cyclic_origin=origin, units=units, spin_rad_s=spin, nd0_sets=nd0_sets,
+        nd0_displacement=nd0_displacement,
     )
 
 
@@ -520,6 +563,13 @@ class RstImport:
         Largest ``|phi^T M phi - 1|`` or ``|phic^T M phis|`` of the expanded members
         (scaled ``1 / sqrt(N / 2)``) against the mass built here.
     total_mass_kg : float
+    nd0_sets : (b0,) int or None
+        With the harmonic-index-0 sets read (``read_cyclic_rst(..., nd0=True)``): the
+        file's result set (1-based) of each ND = 0 mode kept, ascending frequency.
+    nd0_phase_residual, nd0_continuity_residual, nd0_mass_normalization_error : float or None
+        As ``phase_residual``, ``continuity_residual`` and ``mass_normalization_error``,
+        for the ND = 0 modes (the last: largest entry of ``Psi^T M Psi - I``, the modes
+        scaled ``1 / sqrt(N)``).
     """
 
     arrays: dict
@@ -536,6 +586,10 @@ class RstImport:
     phase_residual: float
     mass_normalization_error: float
     total_mass_kg: float
+    nd0_sets: np.ndarray | None = None
+    nd0_phase_residual: float | None = None
+    nd0_continuity_residual: float | None = None
+    nd0_mass_normalization_error: float | None = None
 
 
 def _disk_frame(sector: CyclicSectorResult, options: RstImportOptions, length_m: float):
@@ -807,6 +861,11 @@ def disk_from_sector(sector: CyclicSectorResult,
         "mass_matrix_indices": mass.indices.astype(np.int64),
         "mass_matrix_indptr": mass.indptr.astype(np.int64),
     }
+    nd0 = {}
+    if sector.nd0_displacement is not None:
+        nd0 = _nd0_modes(sector, rot, (low, high), hub, index, n_points, mass_file, options)
+        arrays["nd0_frequency_hz"] = nd0.pop("frequency_hz")
+        arrays["nd0_modes"] = nd0.pop("modes") * (length_m / np.sqrt(mass_kg))
     node_numbers = sector.node_numbers
     return RstImport(
         arrays=arrays, source=source, frequency_hz=arrays["frequency_hz"].copy(),
@@ -815,8 +874,72 @@ def disk_from_sector(sector: CyclicSectorResult,
         cyclic_axis_source=axis_source, axial_origin_m=z0_file * length_m,
         edge_nodes=np.stack([node_numbers[low], node_numbers[high]], axis=1),
         continuity_residual=continuity, phase_residual=phase_residual,
-        mass_normalization_error=norm_error, total_mass_kg=float(mass.sum()),
+        mass_normalization_error=norm_error, total_mass_kg=float(mass.sum()), **nd0,
     )
+
+
+def _nd0_modes(sector: CyclicSectorResult, rot: np.ndarray, edges, hub: np.ndarray,
+               index: np.ndarray, n_points: int, mass_file: sp.csr_array,
+               options: RstImportOptions) -> dict:
+    """The harmonic-index-0 sets expanded to the full annulus (file units, disk frame).
+
+    Each set is a real sector mode ``a``: checked to satisfy ``a_high = R(beta) a_low``
+    (the ND = 0 edge condition) and to vanish on the hub; sector ``j`` carries
+    ``R(j beta) a``; scaled ``1 / sqrt(N)`` (MAPDL's expansion of harmonic index 0) it has
+    unit modal mass against ``mass_file``, which is checked (a warning past
+    ``mass_normalization_tolerance``, as for the pairs).
+    """
+    source = sector.source
+    n_sectors = index.shape[0]
+    beta = 2.0 * np.pi / n_sectors
+    low, high = edges
+    freq = sector.frequency_hz[sector.nd0_sets]
+    order = np.argsort(freq, kind="stable")
+    modes = np.zeros((order.size, n_points, 3))
+    phase = continuity = 0.0
+    for n, k in enumerate(order):
+        rnum = int(sector.nd0_sets[k])
+        label = f"{source}: result set {rnum + 1} (harmonic index 0, {freq[k]:.6g} Hz)"
+        c = sector.nd0_displacement[k] @ rot.T
+        amplitude = np.linalg.norm(c, axis=1)
+        peak = float(amplitude.max())
+        if peak == 0.0:
+            raise ModelError(f"{label} is zero at every node")
+        moving = hub[amplitude[hub] > options.hub_tolerance * peak]
+        if moving.size:
+            raise ModelError(f"{label}: the mode is not hub-fixed: node "
+                             f"{int(sector.node_numbers[moving[0]])} of the hub moves by "
+                             f"{float(amplitude[moving].max() / peak):.2e} of its peak")
+        lhs = c[high]
+        scale = float(np.linalg.norm(lhs))
+        if scale > 0.0:
+            residual = float(np.linalg.norm(lhs - c[low] @ rotation_z(beta).T) / scale)
+            if residual > options.cyclic_tolerance:
+                raise ModelError(f"{label} does not satisfy the harmonic-index-0 edge "
+                                 f"condition of a {n_sectors}-sector model (every sector "
+                                 f"alike): relative residual {residual:.2e}")
+            phase = max(phase, residual)
+        full = np.zeros((n_points, 3))
+        copies = [c @ rotation_z(j * beta).T for j in range(n_sectors)]
+        for j in range(n_sectors):
+            full[index[j]] = copies[j]
+        mismatch = max(float(np.abs(full[index[j]] - copies[j]).max())
+                       for j in range(n_sectors))
+        continuity = max(continuity, mismatch / peak)
+        modes[n] = full
+    modes /= np.sqrt(n_sectors)
+    m_psi = np.stack([mass_file @ psi for psi in modes])
+    gram = np.einsum("npi,mpi->nm", modes, m_psi)
+    norm_error = float(np.abs(gram - np.eye(order.size)).max())
+    if norm_error > options.mass_normalization_tolerance:
+        warnings.warn(f"{source}: the file's harmonic-index-0 modes are mass-normalized "
+                      f"against a different mass than the consistent mass built from its "
+                      f"elements and densities: |Psi^T M Psi - I| up to {norm_error:.2e} "
+                      f"(tolerance {options.mass_normalization_tolerance:g})",
+                      BladeshaftWarning, stacklevel=3)
+    return {"frequency_hz": freq[order].copy(), "modes": modes,
+            "nd0_sets": sector.nd0_sets[order] + 1, "nd0_phase_residual": phase,
+            "nd0_continuity_residual": continuity, "nd0_mass_normalization_error": norm_error}
 
 
 def _normalization_error(mass: sp.csr_array, modes: np.ndarray) -> float:
@@ -855,6 +978,22 @@ def import_rst(path: str | Path, **import_options) -> RstImport:
 def rst_disk_arrays(path: str | Path, **import_options) -> dict:
     """The disk of a cyclic modal .rst as a dict in the ``disk.npz`` schema."""
     return import_rst(path, **import_options).arrays
+
+
+def load_disk_rst_nd0(path: str | Path, *, damping_ratio: float | Sequence[float] = 0.0,
+                      **import_options) -> tuple[BladedDisk, ZeroNodalDiameterModes]:
+    """The disk of a cyclic modal .rst and its ND = 0 set, from one reading of the file.
+
+    As :func:`load_disk_rst`, the harmonic-index-0 result sets read too (every one of
+    them, :func:`read_cyclic_rst` with ``nd0=True``): the set of
+    :func:`bladeshaft.inputs.disk_npz.nd0_from_arrays` on the same points and consistent
+    mass, without geometric stiffness (the modal run is at rest: no centrifugal
+    stiffening of the ND = 0 modes).
+    """
+    options = RstImportOptions.from_mapping(import_options)
+    arrays = disk_from_sector(read_cyclic_rst(path, nd0=True), options).arrays
+    disk = disk_from_arrays(arrays, source=str(path), damping_ratio=damping_ratio)
+    return disk, nd0_from_arrays(arrays, source=str(path))
 
 
 def load_disk_rst(path: str | Path, *, damping_ratio: float | Sequence[float] = 0.0,
