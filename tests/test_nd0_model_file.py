@@ -188,9 +188,6 @@ def _coupling(**keys):
     (doc_of(disk=[{"station": 1, "mass": 0.0, "polar_inertia": 0.0}],
             bearing=[{"station": 0, "clamped": True}]),
      r"analysis.motion = 'torsional_axial': .*carry no mass"),
-    (doc_of(disk=[{"station": 1, "generator": "fe"}]),
-     r"\[\[disk\]\] #1: analysis.motion is not 'lateral', and generator = 'fe'"),
-    (doc_of(disk=[{"station": 1, "modes": "disk.rst"}]), r"ANSYS .rst importer"),
 ])
 def test_bad_values_are_refused_by_name(doc, match, tmp_path):
     with pytest.raises(ModelError, match=match):

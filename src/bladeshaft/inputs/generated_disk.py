@@ -6,6 +6,8 @@
     generator = "fe"
     n_blades = 24
     n_modes = 6                 # ND = 1 pairs computed (hub clamped, at rest)
+    nd0_n_modes = 6             # ND = 0 modes, with [analysis] motion not lateral (default
+                                # n_modes)
     cache = true                # default: reuse the modes of an identical model
 
     [disk.geometry]             # bladeshaft.fe.DiskGeometry, SI
@@ -30,7 +32,9 @@ what :func:`bladeshaft.fe.generate_disk` computes from them (the size check agai
 (:class:`bladeshaft.cache.ArrayCache`: the user cache folder by default, verified on
 reading, written atomically) under a hash of everything that defines them (parameters,
 mode count, FE and package version), so a second run only re-solves the small coupled
-problem. Every key, unit and default: ``docs/model_file.md``.
+problem. The ND = 0 set (:func:`generated_nd0`, only with ``[analysis] motion`` not
+lateral) is an entry of its own, under the parameters and ``nd0_n_modes``: a lateral run
+neither builds nor reads it. Every key, unit and default: ``docs/model_file.md``.
 """
 
 from __future__ import annotations
@@ -43,14 +47,15 @@ import numpy as np
 
 from .._validate import as_bool, as_int
 from ..cache import ArrayCache
+from ..disk_nd0 import ZeroNodalDiameterModes
 from ..errors import ModelError
 from .disk_npz import disk_from_arrays
 
 FE_VERSION = 1
 """Bump when the FE model changes what it computes for the same parameters."""
 
-_KEYS = {"generator", "n_blades", "n_modes", "cache", "geometry", "blade", "material", "mesh",
-         "damping_ratio", "cyclic_tolerance"}
+_KEYS = {"generator", "n_blades", "n_modes", "nd0_n_modes", "cache", "geometry", "blade",
+         "material", "mesh", "damping_ratio", "cyclic_tolerance"}
 
 
 def _build(cls, table, name: str):
@@ -119,6 +124,7 @@ def generated_disk(table: dict, *, log: Callable[[str], None] | None = None,
 
     params = fe_params(table)
     n_modes = as_int(table.get("n_modes", 4), name="disk.n_modes", minimum=1, maximum=1000)
+    _nd0_count(table)  # checked whatever the motion, as every key of the table
     use_cache = as_bool(table.get("cache", True), name="disk.cache")
     cache = ArrayCache(cache_dir)
     definition = {"params": dataclasses.asdict(params), "n_modes": n_modes,
@@ -158,3 +164,61 @@ def _cached_integrals(disk, cache: ArrayCache, definition: dict) -> None:
     cache.store("fe-disk-integrals", key,
                 {name: np.asarray(a) for name in names
                  if (a := getattr(integrals, name)) is not None})
+
+
+def _nd0_count(table: dict) -> int:
+    """``nd0_n_modes``: how many ND = 0 modes (default ``n_modes``, as many as ND = 1 pairs)."""
+    default = as_int(table.get("n_modes", 4), name="disk.n_modes", minimum=1, maximum=1000)
+    return as_int(table.get("nd0_n_modes", default), name="disk.nd0_n_modes", minimum=1,
+                  maximum=1000)
+
+
+def generated_nd0(table: dict, disk, *, log: Callable[[str], None] | None = None,
+                  cache_dir: Path | None = None) -> ZeroNodalDiameterModes:
+    """The ND = 0 set of a ``[disk] generator = "fe"`` table's disk (or the verified cache's).
+
+    :func:`bladeshaft.fe.build_nd0`: the lowest ``nd0_n_modes`` hub-clamped, nonrotating
+    ND = 0 modes of the FE model with their geometric stiffness per ``Omega^2``, on the
+    points and the consistent mass of ``disk``.
+
+    Parameters
+    ----------
+    table : dict
+        The ``[disk]`` table.
+    disk : BladedDisk
+        Its disk, from :func:`generated_disk` (the same table): the ND = 0 modes live on
+        its points and are normalized against its consistent mass.
+    log : callable, optional
+        Told that the ND = 0 build starts; ``None`` says nothing.
+    cache_dir : Path, optional
+        Cache folder (default :func:`bladeshaft.cache.default_cache_dir`).
+
+    Returns
+    -------
+    ZeroNodalDiameterModes
+    """
+    from .. import fe
+
+    params = fe_params(table)
+    n_modes = _nd0_count(table)
+    use_cache = as_bool(table.get("cache", True), name="disk.cache")
+    cache = ArrayCache(cache_dir)
+    # its own entry, keyed by everything that defines the ND = 0 modes
+    definition = {"params": dataclasses.asdict(params), "nd0_n_modes": n_modes,
+                  "fe_version": FE_VERSION}
+    data = cache.load("fe-disk-nd0", definition) if use_cache else None
+    if data is None:
+        fe.check_sector_size(params)
+        if log is not None:
+            log("building the ND = 0 modes of the finite-element bladed disk"
+                + (" (cached for later runs)" if use_cache else "") + " ...")
+        data = fe.build_nd0(params, n_modes)
+        cached = False
+    else:
+        cached = True
+    nd0 = ZeroNodalDiameterModes(
+        disk.nodes, disk.mass, np.moveaxis(np.asarray(data["nd0_modes"]), 0, -1),
+        data["nd0_frequency_hz"], data["nd0_geometric_stiffness"], disk.mass_matrix)
+    if use_cache and not cached:  # only a set that passed every check is cached
+        cache.store("fe-disk-nd0", definition, {k: np.asarray(v) for k, v in data.items()})
+    return nd0

@@ -456,8 +456,13 @@ def _int_list(value, name: str, *, minimum: int, maximum: int | None = None) -> 
 
 # -- one parser per table ----------------------------------------------------------------
 def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
-          cache_dir: Path | None, progress=None) -> tuple[BladedDisk, object | None]:
-    """``[disk]``: a disk.npz file, or the built-in FE generator (with its sub-tables)."""
+          cache_dir: Path | None, progress=None, *,
+          nd0_out: list | None = None) -> tuple[BladedDisk, object | None]:
+    """``[disk]``: a disk.npz file, or the built-in FE generator (with its sub-tables).
+
+    ``nd0_out``: an ANSYS ``.rst`` disk also reads its ND = 0 set, from the same reading
+    of the file, and appends it there.
+    """
     if not isinstance(table, dict):
         raise ModelError("[disk] must be a table")
     options = {}
@@ -488,7 +493,13 @@ def _disk(table, base_dir: Path, log: Callable[[str], None] | None,
         if "cyclic_tolerance" in options:
             raise ModelError("for an ANSYS .rst disk give the tolerance as "
                              "disk.import.cyclic_tolerance, not disk.cyclic_tolerance")
-        disk = load_disk_rst(path, **options, **imported)
+        if nd0_out is None:
+            disk = load_disk_rst(path, **options, **imported)
+        else:
+            from .ansys_rst import load_disk_rst_nd0
+
+            disk, modes0 = load_disk_rst_nd0(path, **options, **imported)
+            nd0_out.append(modes0)
     else:
         if "import" in table:
             raise ModelError("[disk.import] applies to an ANSYS .rst file only; "
@@ -981,9 +992,16 @@ def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path
                 params.append(None)
                 continue
             rest = {k: v for k, v in table.items() if k not in ("station", "name")}
-            if nd0:  # before the disk is built: an FE build is refused, not run
+            ansys = (kind == "modes" and isinstance(table.get("modes"), str)
+                     and Path(table["modes"]).suffix.lower() == ".rst")
+            if nd0 and kind != "fe" and not ansys:  # a disk.npz without its set: refused
                 modes0 = _nd0_of(table, kind, base_dir)
-            disk, fe_params = _disk(rest, base_dir, log, cache_dir, progress)
+            read0 = [] if nd0 and ansys else None
+            disk, fe_params = _disk(rest, base_dir, log, cache_dir, progress, nd0_out=read0)
+            if nd0 and ansys:
+                modes0 = read0[0]
+            if nd0 and kind == "fe":
+                modes0 = _generated_nd0(rest, disk, log, cache_dir)
             disks.append(MountedDisk(station, disk, name=table.get("name"),
                                      nd0=modes0 if nd0 else None))
             params.append(fe_params)
@@ -992,22 +1010,21 @@ def _station_disks(tables, n_stations: int, base_dir: Path, log, cache_dir: Path
     return tuple(disks), tuple(params)
 
 
+def _generated_nd0(table: dict, disk, log, cache_dir: Path | None):
+    """An FE-generated ``[[disk]]``'s ND = 0 set (``nd0_n_modes`` of them, cached)."""
+    from .generated_disk import generated_nd0
+
+    return generated_nd0(table, disk, log=log, cache_dir=cache_dir)
+
+
 def _nd0_of(table: dict, kind: str, base_dir: Path):
     """A flexible ``[[disk]]``'s ND = 0 set, from the ``nd0_*`` arrays of its ``disk.npz``.
 
-    Every ND = 0 mode the file holds (``n_modes`` truncates the lateral set only). Only a
-    ``disk.npz`` carries them so far: an FE-generated or ANSYS disk is refused by name
-    with ``analysis.motion`` not lateral.
+    Every ND = 0 mode the file holds (``n_modes`` truncates the lateral set only). An
+    FE-generated disk builds its own (:func:`_generated_nd0`), an ANSYS ``.rst`` disk reads
+    its harmonic-index-0 sets (:func:`_disk` with ``nd0_out``).
     """
-    if kind == "fe":
-        raise ModelError("analysis.motion is not 'lateral', and generator = 'fe' does not "
-                         "build the ND = 0 modes yet: give modes = \"disk.npz\" with its nd0 "
-                         "arrays (bladeshaft.inputs.disk_npz.nd0_arrays), or a rigid disk")
     path = base_dir / table["modes"]
-    if path.suffix.lower() == ".rst":
-        raise ModelError("analysis.motion is not 'lateral', and the ANSYS .rst importer does "
-                         "not read the ND = 0 (harmonic index 0) modes yet: give modes = "
-                         "\"disk.npz\" with its nd0 arrays, or a rigid disk")
     try:
         return load_disk_nd0(path)
     except ModelError as exc:
