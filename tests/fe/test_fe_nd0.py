@@ -241,3 +241,13 @@ def test_a_bad_consistent_mass_of_the_set_is_named(model):
     # the lumped masses do not normalize modes normalized against the consistent mass
     with pytest.raises(ModelError, match=r"unit modal mass \(sum m \|psi\|\^2 = 1\)"):
         ZeroNodalDiameterModes(*args)
+
+
+def test_the_sector_size_reference_equals_the_full_annulus_one(model):
+    """The harmonic-0 restriction (sector size, for the E3-like fan) against the full one."""
+    from tests.reference.fe_nd0_direct import harmonic0_lowest
+
+    _, _, _, sector, _, k_sigma, _ = model
+    got = harmonic0_lowest(sector, np.diag([K_AXIAL, K_TWIST]), 300.0, N_COMPARED,
+                           k_sigma_sector=k_sigma)
+    np.testing.assert_allclose(got, direct(model, 300.0), rtol=1e-9)

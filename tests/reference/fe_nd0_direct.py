@@ -120,3 +120,57 @@ def nd0_direct_eigenvalues(sector, annulus, stiffness_full, hub_stiffness_2x2, s
                               [-sla.lu_solve(lu, m_r), -sla.lu_solve(lu, g_r)]])
         mu = sla.eigvals(companion)
     return 1.0 / mu
+
+
+def harmonic0_rotating_matrices(sector: CyclicSector, hub_stiffness_2x2, speed_rad_s: float,
+                                *, k_sigma_sector=None, coriolis: bool = True):
+    """The same full-order system restricted to its ND = 0 part at sector size (sparse).
+
+    The counterpart of :func:`tests.reference.fe_direct.harmonic1_rotating_matrices` for
+    harmonic 0: the coordinates ``(w, theta_z, q)``, ``q`` the sector's harmonic-0 DOFs
+    (the cyclic constraint of :func:`bladeshaft.fe.cyclic.cyclic_transform`), every block
+    ``N W^T A_sector W`` with ``W = [e_z, e_z x Q, T]`` (a full-annulus form, the fields
+    matched across the cyclic faces). No modal truncation: for models too large for
+    :func:`nd0_direct_matrices` (checked equal to it on a small one).
+    """
+    from bladeshaft.fe.cyclic import cyclic_transform
+
+    n_sec = sector.n_sectors
+    t, _ = cyclic_transform(sector, 0)
+    pts = sector.points
+    ps = pts.shape[0]
+    w_w = np.tile([0.0, 0.0, 1.0], ps)
+    w_t = (pts @ _S.T).ravel()
+    w = sp.hstack([sp.csc_matrix(w_w[:, None]), sp.csc_matrix(w_t[:, None]), t]).tocsc()
+    mc = sp.csr_matrix(sector.scalar_mass)
+    op = lambda a: sp.kron(mc, sp.csr_matrix(a)).tocsr()  # noqa: E731
+    form = lambda a, left=w, right=w: (n_sec * (left.T @ a @ right)).tocsr()  # noqa: E731
+    omega = float(speed_rad_s)
+    m = form(op(np.eye(3)))
+    g = 2.0 * omega * form(op(_S)) if coriolis else sp.csr_matrix(m.shape)
+    soft = form(op(_P)).tolil()
+    pq = pts.copy()
+    pq[:, 2] = 0.0
+    h_tq = n_sec * (pq.ravel() @ (op(_S) @ t))          # (P Q) . (e_z x d), Mc-weighted
+    soft[1, 2:] = soft[1, 2:] + h_tq[None, :]
+    soft[2:, 1] = soft[2:, 1] + np.asarray(h_tq).reshape(-1, 1)
+    soft[1, 1] = soft[1, 1] - n_sec * float(pq.ravel() @ (op(np.eye(3)) @ pq.ravel()))
+    k_sec = sector.stiffness
+    if k_sigma_sector is not None:
+        k_sec = k_sec + omega**2 * sp.kron(k_sigma_sector, sp.eye(3))
+    n = w.shape[1]
+    k = sp.lil_matrix((n, n))
+    k[2:, 2:] = form(k_sec, t, t)
+    k[:2, :2] = np.asarray(hub_stiffness_2x2, dtype=float)
+    k = (k.tocsr() - omega**2 * soft.tocsr()).tocsr()
+    return m, g, k
+
+
+def harmonic0_lowest(sector, hub_stiffness_2x2, speed_rad_s, n_eig, **options) -> np.ndarray:
+    """The ``n_eig`` lowest frequencies ``Im(lambda) > 0`` [rad/s] of the harmonic-0 system
+    (ARPACK shift-invert at 0, :func:`tests.reference.fe_direct.quadratic_shift_invert`)."""
+    from tests.reference.fe_direct import quadratic_shift_invert
+
+    m, g, k = harmonic0_rotating_matrices(sector, hub_stiffness_2x2, speed_rad_s, **options)
+    lam, _ = quadratic_shift_invert(m, g, k, 0.0, 2 * n_eig + 2)
+    return np.sort(lam[lam.imag > 0].imag)[:n_eig]
