@@ -398,6 +398,7 @@ _KEY_UNITS = {"EI": "N m²", "length": "m", "mass": "kg", "polar_inertia": "kg m
               "reference_station": "-", "input_station": "-", "span": "-",
               "speed_ratio": "-", "station_a": "-", "station_b": "-",
               "kzz": "N/m", "czz": "N s/m",  # the thrust bearing's (axial/torsional motion)
+              "nd0_n_modes": "-",  # the FE disk's ND = 0 mode count (axial/torsional motion)
               **{f"k{a}{b}": "N/m" for a in "xy" for b in "xy"},
               **{f"c{a}{b}": "N s/m" for a in "xy" for b in "xy"}}
 
