@@ -101,8 +101,8 @@ Progress = Callable[[str, int, int], None]
 StepProgress = Callable[[int, int], None]
 
 STAGES = ("FE disk", "Campbell sweep", "uncoupled sweeps", "interference",
-          "stiffness sweeps", "convergence", "strip breakdowns", "mode shapes", "figures",
-          "report")
+          "stiffness sweeps", "convergence", "strip breakdowns", "torsional/axial sweep",
+          "mode shapes", "figures", "report")
 """Stage names passed to a :data:`Progress` callback, in the order they run (the figures
 are rendered by worker processes while the data files and mode shapes are written, and
 reported when they are done: :class:`bladeshaft.plot.BackgroundFigures`)."""
@@ -290,7 +290,8 @@ class AnalysisResult:
     ----------
     spec : bladeshaft.inputs.ModelFile
         The model file it came from.
-    campbell : Sweep
+    campbell : Sweep or None
+        The lateral family's sweep; ``None`` with ``motion = "torsional_axial"``.
     uncoupled : UncoupledSweeps
     resonances : tuple of Resonance
     stiffness_cases : tuple of StiffnessCase
@@ -311,7 +312,7 @@ class AnalysisResult:
     """
 
     spec: object
-    campbell: Sweep
+    campbell: Sweep | None
     uncoupled: UncoupledSweeps
     resonances: tuple[Resonance, ...]
     stiffness_cases: tuple[StiffnessCase, ...] = ()
@@ -332,10 +333,20 @@ class AnalysisResult:
     spool_frf: object | None = None
     """Several shafts: the ``[frf]`` receptances
     (:class:`~bladeshaft.response.spools.SpoolFrequencyResponse`), or ``None``."""
+    torsional_axial: TorsionalAxialResult | None = None
+    """``[analysis] motion = "torsional_axial"`` or ``"all"``: the torsional/axial family
+    (:class:`TorsionalAxialResult`); ``None`` for the lateral motion. With
+    ``"torsional_axial"`` the lateral family is not solved: ``campbell`` is ``None`` and
+    the lateral steps' fields are empty."""
 
     @property
-    def reported(self) -> Sweep:
-        """The Campbell sweep restricted to ``[analysis] n_modes`` (all if not given)."""
+    def reported(self) -> Sweep | None:
+        """The Campbell sweep restricted to ``[analysis] n_modes`` (all if not given).
+
+        ``None`` when the lateral family is not solved (``motion = "torsional_axial"``).
+        """
+        if self.campbell is None:
+            return None
         return self.campbell.lowest(self.spec.analysis.n_modes)
 
     @property
@@ -902,7 +913,12 @@ def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> An
 
     if isinstance(spec.rotor, CoupledRotor):  # [[shaft]] tables: several spools
         return _run_coupled(spec, step)
-    refuse_torsional_axial(spec)
+    motion = getattr(spec.analysis, "motion", "lateral")
+    if motion == "torsional_axial":  # the lateral steps do not apply (model_file.md)
+        return AnalysisResult(spec=spec, campbell=None, uncoupled=UncoupledSweeps(),
+                              resonances=(), torsional_axial=step(
+                                  "torsional/axial sweep", TORSIONAL_AXIAL_STAGE,
+                                  torsional_axial_step, spec))
     coupled = verified_only(step("campbell", "Campbell sweep", campbell_step, spec))
     reported = coupled.lowest(spec.analysis.n_modes)
     uncoupled = step("uncoupled", "uncoupled sweeps", uncoupled_step, spec)
@@ -924,36 +940,108 @@ def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> An
         margins=margins,
         response=step("forced response", None, response_step, spec, reported, found,
                       criticals),
+        # motion = "all": the torsional/axial family besides (None for "lateral")
+        torsional_axial=(None if motion == "lateral" else step(
+            "torsional/axial sweep", TORSIONAL_AXIAL_STAGE, torsional_axial_step, spec)),
     )
 
 
-def refuse_torsional_axial(spec) -> None:
-    """The main job with ``analysis.motion`` not lateral: refused by name, before any work.
+TORSIONAL_AXIAL_STAGE = "torsional/axial sweep"
+"""The :data:`STAGES` name of :func:`torsional_axial_step`."""
 
-    Its torsional/axial Campbell diagram, critical speeds and files are not built yet;
-    solving the lateral family alone would silently drop what the model asks for.
 
-    Raises
-    ------
-    ModelError
-        For ``motion = "torsional_axial"`` or ``"all"``.
+@dataclass(frozen=True, eq=False)
+class TorsionalAxialResult:
+    """The torsional/axial family of the main job (``[analysis] motion`` not lateral).
+
+    Attributes
+    ----------
+    sweep : bladeshaft.torsional_axial.TorsionalAxialSweep
+        Every tracked curve of the axial/torsional coordinates over ``[analysis]
+        speeds_rad_s`` (dense solves; the speeds of the lateral sweep).
+    n_modes : int or None
+        ``[analysis] n_modes``: the results and figures hold the lowest ``n_modes`` curves
+        (:attr:`reported`), as the lateral family's; ``None``: all.
+    engine_orders : tuple of int
+        ``[analysis] engine_orders``.
+    fixed_frequencies_hz : tuple of float
+        ``[analysis] fixed_frequencies_hz`` [Hz].
+    resonances : tuple of TorsionalAxialResonance
+        Crossings of the reported curves with the engine-order and fixed-frequency lines.
+    critical_speeds : tuple of TorsionalAxialResonance
+        Torsional (and axial) critical speeds: crossings of the reported curves with the
+        ``1x`` line, whatever the engine orders.
     """
-    from .errors import ModelError
 
-    motion = getattr(spec.analysis, "motion", "lateral")
-    if motion != "lateral":
-        raise ModelError(f"analysis.motion = {motion!r}: the main job computes the lateral "
-                         "family only so far (its torsional/axial Campbell diagram, critical "
-                         "speeds and files are not built yet); from Python: bladeshaft."
-                         "torsional_axial_campbell(load_model(path).rotor, speeds_rad_s), or "
-                         "bladeshaft.campbell(rotor, speeds_rad_s, motion=...)")
+    sweep: object
+    n_modes: int | None
+    engine_orders: tuple[int, ...]
+    fixed_frequencies_hz: tuple[float, ...]
+    resonances: tuple
+    critical_speeds: tuple
+
+    @property
+    def reported(self):
+        """The sweep restricted to ``n_modes`` curves (all if not given)."""
+        return self.sweep.lowest(self.n_modes)
+
+    @property
+    def any_unstable(self) -> bool:
+        """A growth rate beyond its solve's error bound anywhere (every computed curve)."""
+        return bool(self.sweep.unstable.any())
+
+    def at_crossing(self, crossing) -> tuple[float, float]:
+        """``(damping_ratio, log_decrement)`` of a crossing's curve, interpolated linearly.
+
+        As the lateral critical speeds' (:func:`bladeshaft.resonance.critical_speeds`);
+        NaN for a curve that does not oscillate there.
+        """
+        sweep = self.reported
+        speeds = sweep.speed_rad_s
+        j = crossing.mode - 1
+        i = int(np.searchsorted(speeds, crossing.speed_rad_s, side="right") - 1)
+        i = min(max(i, 0), speeds.size - 2)
+        t = (crossing.speed_rad_s - speeds[i]) / (speeds[i + 1] - speeds[i])
+        z, d = ((1 - t) * a[i, j] + t * a[i + 1, j]
+                for a in (sweep.damping_ratio, sweep.log_decrement))
+        return float(z) + 0.0, float(d) + 0.0
+
+
+def torsional_axial_step(spec, *, progress: StepProgress | None = None
+                         ) -> TorsionalAxialResult | None:
+    """The torsional/axial Campbell sweep, its resonances and critical speeds.
+
+    :func:`~bladeshaft.torsional_axial.torsional_axial_campbell` over ``[analysis]
+    speeds_rad_s`` with its ``coriolis`` and ``centrifugal_stiffening`` switches (the
+    family is solved densely: ``solver`` and the band keys are the lateral family's),
+    the lowest ``n_modes`` curves reported, their crossings with the engine orders and
+    ``fixed_frequencies_hz`` (:func:`~bladeshaft.torsional_axial.
+    torsional_axial_resonances`) and with the ``1x`` line (critical speeds). ``None``
+    for ``motion = "lateral"``.
+    """
+    from .torsional_axial import torsional_axial_campbell, torsional_axial_resonances
+
+    an = spec.analysis
+    if getattr(an, "motion", "lateral") == "lateral":
+        return None
+    tick = _counted(progress, 1)  # one dense solve per speed, in one batch: one unit
+    sweep = torsional_axial_campbell(spec.rotor, an.speeds_rad_s, coriolis=an.coriolis,
+                                     stiffening=an.centrifugal_stiffening)
+    tick()
+    reported = sweep.lowest(an.n_modes)
+    fixed = tuple(getattr(an, "fixed_frequencies_hz", ()))
+    return TorsionalAxialResult(
+        sweep=sweep, n_modes=an.n_modes, engine_orders=tuple(an.engine_orders),
+        fixed_frequencies_hz=fixed,
+        resonances=tuple(torsional_axial_resonances(reported, an.engine_orders, fixed)),
+        critical_speeds=tuple(torsional_axial_resonances(reported, (1,), ())))
 
 
 def torsional_axial_summary_lines(spec) -> list[str]:
     """``bladeshaft check``'s lines of the axial/torsional model (``motion`` not lateral).
 
     The coordinates, each flexible disk's ND = 0 set, the thrust/torsional restraints and
-    couplings, and that the main job refuses this motion (:func:`refuse_torsional_axial`).
+    couplings, and what the main job computes of the family (:func:`torsional_axial_step`).
     """
     from .model import MountedDisk
     from .torsional_axial import assemble_torsional_axial
@@ -976,8 +1064,16 @@ def torsional_axial_summary_lines(spec) -> list[str]:
     for c in rotor.torsional_couplings:
         lines.append(f"{c.label}: stations {c.station_a}-{c.station_b}, "
                      f"{c.stiffness_n_m_rad:.4g} N m/rad, {c.damping_n_m_s_rad:.4g} N m s/rad")
-    lines.append(f"the main job refuses motion = {motion!r} (not built yet: only the lateral "
-                 "family); use bladeshaft.torsional_axial_campbell from Python")
+    an = spec.analysis
+    fixed = tuple(getattr(an, "fixed_frequencies_hz", ()))
+    lines.append("torsional/axial Campbell sweep: the same speeds, dense, engine orders "
+                 + (", ".join(str(k) for k in an.engine_orders) or "none")
+                 + ", fixed frequencies "
+                 + (", ".join(f"{f:g}" for f in fixed) + " Hz" if fixed else "none")
+                 + "; critical speeds on the 1x line")
+    if motion == "torsional_axial":
+        lines.append("lateral family: not solved (motion = 'torsional_axial'); give motion = "
+                     "'all' for both families")
     return lines
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from .errors import ModelError
 
 __all__ = ["MAX_ARRAY_FILE_BYTES", "MAX_SWEEP_POINTS", "MAX_STUDY_CASES", "MAX_ENGINE_ORDER",
-           "MAX_ENGINE_ORDERS",
+           "MAX_ENGINE_ORDERS", "MAX_FIXED_FREQUENCIES",
            "MAX_FE_SECTOR_DOFS", "WARN_FE_SECTOR_DOFS", "MAX_SWEEP_SECONDS",
            "WARN_SWEEP_SECONDS", "sweep_seconds", "check_sweep", "band_sweep_seconds"]
 
@@ -32,6 +32,10 @@ MAX_ENGINE_ORDER = 1_000
 
 MAX_ENGINE_ORDERS = 1_000
 """Most engine orders of one analysis."""
+
+MAX_FIXED_FREQUENCIES = 1_000
+"""Most fixed-frequency excitation lines of one analysis (``[analysis]
+fixed_frequencies_hz``: a grid's harmonics, a gear mesh, ...)."""
 
 MAX_FE_SECTOR_DOFS = 100_000
 """Most degrees of freedom of the built-in FE sector model, counted on its mesh before the

@@ -355,6 +355,11 @@ class TorsionalAxialSweep:
         Each mode's kinetic-energy share per group.
     residual : (K, n) array
         Backward error of each eigenpair.
+    growth_rate_tolerance_1_s : (K, n) array or None
+        The dense solve's error bound on each growth rate [1/s]
+        (:attr:`bladeshaft.solve.ModalSolution.growth_rate_tolerance_1_s`): a growth rate
+        above it is an instability, not round-off. ``None``: not known (every growth rate
+        above 0 then counts).
     """
 
     speed_rad_s: np.ndarray
@@ -366,10 +371,38 @@ class TorsionalAxialSweep:
     groups: tuple[str, ...]
     shares: np.ndarray
     residual: np.ndarray
+    growth_rate_tolerance_1_s: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         freeze(self, "speed_rad_s", "frequency_hz", "growth_rate_1_s", "vectors", "mass",
                "shares", "residual")
+        if self.growth_rate_tolerance_1_s is not None:
+            freeze(self, "growth_rate_tolerance_1_s")
+
+    @property
+    def unstable(self) -> np.ndarray:
+        """(K, n) mask of the points that grow by more than the solve's error bound.
+
+        As :attr:`bladeshaft.sweep.Sweep.unstable`: an undamped mode's growth rate is
+        round-off of either sign, never an instability.
+        """
+        tolerance = (0.0 if self.growth_rate_tolerance_1_s is None
+                     else self.growth_rate_tolerance_1_s)
+        return self.growth_rate_1_s > tolerance
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """(K, n) ``-Re(lambda) / |lambda|`` [-], NaN where a mode does not oscillate."""
+        from .solve import damping_ratio
+
+        return damping_ratio(self.growth_rate_1_s + 2j * np.pi * self.frequency_hz)
+
+    @property
+    def log_decrement(self) -> np.ndarray:
+        """(K, n) ``-2 pi Re(lambda) / Im(lambda)`` [-] (ROSS's); NaN where not oscillating."""
+        from .solve import log_decrement
+
+        return log_decrement(self.growth_rate_1_s + 2j * np.pi * self.frequency_hz)
 
     @property
     def n_modes(self) -> int:
@@ -396,10 +429,12 @@ class TorsionalAxialSweep:
         if n_modes is None or n_modes >= self.n_modes:
             return self
         k = slice(0, n_modes)
+        tolerance = (None if self.growth_rate_tolerance_1_s is None
+                     else self.growth_rate_tolerance_1_s[:, k])
         return TorsionalAxialSweep(self.speed_rad_s, self.frequency_hz[:, k],
                                    self.growth_rate_1_s[:, k], self.vectors[:, :, k],
                                    self.coordinates, self.mass, self.groups,
-                                   self.shares[:, :, k], self.residual[:, k])
+                                   self.shares[:, :, k], self.residual[:, k], tolerance)
 
 
 def torsional_axial_campbell(rotor: Rotor, speeds_rad_s, *, coriolis: bool = True,
@@ -440,15 +475,17 @@ def torsional_axial_campbell(rotor: Rotor, speeds_rad_s, *, coriolis: bool = Tru
                           rigid_body_modes=first.rigid_body_modes)
         if not residuals:
             residuals["first"] = sol.residual
+            residuals["tolerance"] = sol.growth_rate_tolerance_1_s
         return Batch(sol.eigenvalues, sol.vectors, mass)
 
     tracked = track(solve, speeds)
     lam = tracked.eigenvalues
     groups, shares = energy_shares(tracked.vectors, mass, first.coordinates)
     residual = np.take_along_axis(residuals["first"], tracked.permutations, axis=1)
+    tolerance = np.take_along_axis(residuals["tolerance"], tracked.permutations, axis=1)
     return TorsionalAxialSweep(np.array(speeds, dtype=float), lam.imag / (2 * np.pi), lam.real,
                                tracked.vectors, first.coordinates, np.array(mass), groups,
-                               shares, residual)
+                               shares, residual, tolerance)
 
 
 # -- crossings with engine-order and fixed-frequency lines ----------------------------------
@@ -512,7 +549,7 @@ def torsional_axial_resonances(sweep: TorsionalAxialSweep, engine_orders=(1,),
         curve (a free twist or translation) crosses nothing.
     """
     from ._validate import as_int
-    from .limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS
+    from .limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_FIXED_FREQUENCIES
 
     if not isinstance(sweep, TorsionalAxialSweep):
         raise ModelError(f"sweep must be a TorsionalAxialSweep; got {type(sweep).__name__}")
@@ -522,8 +559,12 @@ def torsional_axial_resonances(sweep: TorsionalAxialSweep, engine_orders=(1,),
                          f"{MAX_ENGINE_ORDERS}")
     orders = [as_int(k, name=f"engine_orders[{i}]", minimum=1, maximum=MAX_ENGINE_ORDER)
               for i, k in enumerate(orders)]
+    fixed = list(fixed_frequencies_hz)
+    if len(fixed) > MAX_FIXED_FREQUENCIES:
+        raise ModelError(f"fixed_frequencies_hz lists {len(fixed)} frequencies; at most "
+                         f"{MAX_FIXED_FREQUENCIES}")
     fixed = [as_float(f, name=f"fixed_frequencies_hz[{i}]", positive=True)
-             for i, f in enumerate(fixed_frequencies_hz)]
+             for i, f in enumerate(fixed)]
     speeds, freq = sweep.speed_rad_s, sweep.frequency_hz
     labels = sweep.label
     lines = [(k, None, k * speeds / (2 * np.pi)) for k in orders]

@@ -159,17 +159,31 @@ def analyze(model: str, out_dir: str, overwrite: bool, no_plots: bool, quiet: bo
                 f"written there): {'; '.join(failed)}; {out_dir}/results.json has status "
                 "'unverified'")
         raise click.exceptions.Exit(3)
-    if not quiet:
+    if not quiet and result.campbell is None:  # motion = "torsional_axial"
+        click.echo(f"{torsional_axial_summary(result)}; wrote {written_summary(out_dir)} in "
+                   f"{time.perf_counter() - start:.1f} s")
+    elif not quiet:
         sweep = result.reported
         unstable = bool(result.campbell.unstable.any())  # beyond the reported modes too
         kept = result.spec.analysis.n_modes
         modes = (f"{sweep.n_modes} modes" if kept is None or kept >= result.campbell.n_modes
                  else f"the lowest {kept} of {result.campbell.n_modes} modes "
                       f"({sweep.n_modes} tracked curves)")
+        family = ("" if result.torsional_axial is None
+                  else f"; {torsional_axial_summary(result)}")  # motion = "all"
         click.echo(f"{modes} at {sweep.speed_rad_s.size} speeds, "
                    f"{len(result.resonances)} engine-order resonances"
-                   f"{', UNSTABLE modes found' if unstable else ''}; wrote "
+                   f"{', UNSTABLE modes found' if unstable else ''}{family}; wrote "
                    f"{written_summary(out_dir)} in {time.perf_counter() - start:.1f} s")
+
+
+def torsional_axial_summary(result) -> str:
+    """The closing line's part of the torsional/axial family (``motion`` not lateral)."""
+    family = result.torsional_axial
+    return (f"torsional/axial family: {family.reported.n_modes} curves at "
+            f"{family.sweep.speed_rad_s.size} speeds, {len(family.resonances)} resonances, "
+            f"{len(family.critical_speeds)} critical speeds"
+            + (", UNSTABLE modes found" if family.any_unstable else ""))
 
 
 @cli.command()

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import tomllib
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +28,12 @@ from .._validate import as_array, as_bool, as_choice, as_float, as_increasing, a
 from ..assembly import FRAMES, STIFFENING_SOURCES
 from ..cache import ArrayCache
 from ..errors import ModelError
-from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
+from ..limits import (
+    MAX_ENGINE_ORDER,
+    MAX_ENGINE_ORDERS,
+    MAX_FIXED_FREQUENCIES,
+    MAX_SWEEP_POINTS,
+)
 from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
 from ..response import RESPONSE_DOFS, Excitation, HarmonicLoad, Unbalance
 from ..shaft import (
@@ -89,7 +94,7 @@ _SECTIONS = {
     "analysis": {"speeds_rad_s", "speeds_rpm", "frame", "coriolis", "centrifugal_stiffening",
                  "stiffening_source", "engine_orders", "operating_range_rad_s",
                  "operating_range_rpm", "max_frequency_hz", "n_modes", "solver",
-                 "bearing_frequency", "motion"},
+                 "bearing_frequency", "motion", "fixed_frequencies_hz"},
     "stiffness_sweep": {"speeds_rad_s", "speeds_rpm", "scale", "n_modes", "coriolis"},
     "convergence": {"speed_rad_s", "speed_rpm", "strips"},
     "interference": {"speeds_rad_s", "speeds_rpm", "n_modes"},
@@ -167,8 +172,13 @@ class Analysis:
     motion: str = "lateral"
     """Which family the model describes (:data:`~bladeshaft.sweep.MOTIONS`): ``"lateral"``
     (default), ``"torsional_axial"`` (every station's ``w, theta_z``, the flexible disks'
-    ND = 0 modes) or ``"all"`` (both). The main job computes the lateral family only: it
-    refuses the others by name (:func:`bladeshaft.analysis.run`)."""
+    ND = 0 modes) or ``"all"`` (both): the main job solves the families it names
+    (:func:`bladeshaft.analysis.run`; ``"torsional_axial"`` skips the lateral steps)."""
+    fixed_frequencies_hz: tuple[float, ...] = ()
+    """Fixed-frequency excitation lines [Hz] of the torsional/axial family (e.g. ``(100.0,)``,
+    twice a 50 Hz grid): its resonances with them are found as with the engine orders
+    (:func:`bladeshaft.torsional_axial.torsional_axial_resonances`). Empty by default;
+    refused with ``motion = "lateral"`` (it means nothing to the lateral family)."""
 
     def band_options(self, rotor: Rotor) -> dict:
         """The band the main job's Campbell sweeps compute, as :func:`campbell` keywords.
@@ -559,6 +569,33 @@ def _operating_range(table: dict) -> tuple[float, float] | None:
     return low, high
 
 
+def _fixed_frequencies(table: dict, motion: str) -> tuple[float, ...]:
+    """``analysis.fixed_frequencies_hz``: positive, finite frequencies [Hz] (default none).
+
+    Lines of the torsional/axial family only: with ``motion = "lateral"`` the key is
+    refused by name (a key silently ignored would let the user believe the lateral
+    Campbell diagram was checked against them).
+    """
+    if "fixed_frequencies_hz" not in table:
+        return ()
+    value = table["fixed_frequencies_hz"]
+    if motion == "lateral":
+        raise ModelError("analysis.fixed_frequencies_hz is for the torsional/axial family: "
+                         "give analysis.motion = 'torsional_axial' or 'all' (the lateral "
+                         "family's excitations are the engine orders)")
+    if not isinstance(value, list):
+        raise ModelError(f"analysis.fixed_frequencies_hz must be a list of frequencies [Hz] "
+                         f"> 0, e.g. [100.0]; got {value!r}")
+    if len(value) > MAX_FIXED_FREQUENCIES:
+        raise ModelError(f"analysis.fixed_frequencies_hz lists {len(value)} frequencies; at "
+                         f"most {MAX_FIXED_FREQUENCIES}")
+    out = tuple(as_float(f, name=f"analysis.fixed_frequencies_hz[{i}]", positive=True)
+                for i, f in enumerate(value))
+    if len(set(out)) != len(out):
+        raise ModelError(f"analysis.fixed_frequencies_hz lists a frequency twice: {value!r}")
+    return out
+
+
 def _analysis(table, rotor: Rotor) -> Analysis:
     """``[analysis]``: the Campbell sweep, the physics switches and the resonances."""
     cap = table.get("max_frequency_hz")
@@ -584,6 +621,9 @@ def _analysis(table, rotor: Rotor) -> Analysis:
         motion=as_choice(table.get("motion", "lateral"), name="analysis.motion",
                          choices=MOTIONS),
     )
+    if "fixed_frequencies_hz" in table:
+        analysis = replace(analysis, fixed_frequencies_hz=_fixed_frequencies(
+            table, analysis.motion))
     if analysis.frame == "rotating" and rotor.has_shaft_coordinates:
         raise ModelError("analysis.frame = 'rotating' needs shaft.kind = 'rigid'")
     negative = np.flatnonzero(analysis.speeds_rad_s < 0)
@@ -1064,6 +1104,31 @@ def _check_torsional_axial(rotor: Rotor, motion: str) -> None:
         assemble_torsional_axial(rotor, 0.0)
     except ModelError as exc:
         raise ModelError(f"analysis.motion = {motion!r}: {exc}") from None
+
+
+LATERAL_ONLY_SECTIONS = ("stiffness_sweep", "convergence", "interference", "mode_shapes",
+                         "response", "frf", "unbalance", "harmonic_load")
+"""Tables of the lateral family's steps (shaft-stiffness sweeps, the ND = 1 pairs'
+convergence, the nodal-diameter interference, lateral mode shapes, the lateral forced
+response): refused with ``analysis.motion = "torsional_axial"``, which solves no lateral
+family for them to act on."""
+
+
+def _refuse_lateral_sections(doc: dict, motion: str) -> None:
+    """With ``motion = "torsional_axial"``: the lateral-only tables refused by name.
+
+    Skipping one silently would leave the user thinking it was computed; with ``"all"``
+    they run on the lateral family as before.
+    """
+    if motion != "torsional_axial":
+        return
+    given = [s for s in LATERAL_ONLY_SECTIONS if s in doc]
+    if given:
+        tables = ", ".join(f"[[{s}]]" if s in ("unbalance", "harmonic_load") else f"[{s}]"
+                           for s in given)
+        raise ModelError(f"{tables}: analysis.motion = 'torsional_axial' solves the "
+                         "torsional/axial family only, and these act on the lateral one; "
+                         "give analysis.motion = 'all' (both families) or remove them")
 
 
 def _refuse_coupled_torsion(doc: dict, path: Path) -> None:
@@ -1806,6 +1871,7 @@ def model_from_mapping(doc: dict, *, path: str | Path,
     analysis = _analysis(doc["analysis"], rotor)
     if analysis.motion != "lateral":
         _check_torsional_axial(rotor, analysis.motion)
+        _refuse_lateral_sections(doc, analysis.motion)
     if analysis.n_modes is not None and analysis.n_modes > rotor.n_dof:
         raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
                          f"{analysis.n_modes}")

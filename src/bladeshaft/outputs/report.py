@@ -489,6 +489,9 @@ def report_html(result: AnalysisResult, document: dict, *, figures: Sequence[Pat
         Names of the files in the output folder.
     """
     spec, sweep, an = result.spec, result.campbell, result.spec.analysis
+    if sweep is None:  # motion = "torsional_axial": no lateral family to show
+        return _torsional_axial_page(result, document, figures=figures, warnings=warnings,
+                                     files=files)
     prov = document.get("provenance", {})
     provenance = (f"bladeshaft {_e(prov.get('version', ''))}, {_e(prov.get('created_utc', ''))}"
                   f"; model file <code>{_e(prov.get('model_file', spec.path))}</code> "
@@ -555,10 +558,135 @@ def report_html(result: AnalysisResult, document: dict, *, figures: Sequence[Pat
         provenance=provenance, status=status, summary=_summary(result, document),
         frame=_e(sweep.frame), campbell_svg=svg, legend=legend, resonances=resonances,
         margins=margins, warnings=warn, figures=_figures(figures), mode_shapes=modes,
-        criticals=_criticals(result), response_tables=_response_tables(result),
+        criticals=_criticals(result),
+        # motion = "all": the torsional/axial family's section after the lateral tables
+        response_tables=_response_tables(result) + _torsional_axial_section(result),
         # links to the files beside the page (navigation, never fetched by the page)
         files="<ul class=\"files\">" + "".join(
             f'<li><a href="{_e(f)}"><code>{_e(f)}</code></a></li>' for f in files) + "</ul>")
+
+
+def _provenance_line(document: dict, spec) -> str:
+    prov = document.get("provenance", {})
+    return (f"bladeshaft {_e(prov.get('version', ''))}, {_e(prov.get('created_utc', ''))}"
+            f"; model file <code>{_e(prov.get('model_file', spec.path))}</code> "
+            f"(SHA-256 {_e(str(prov.get('model_sha256') or '')[:16])}...)"
+            + (f"; command <code>{_e(prov['command'])}</code>" if prov.get("command")
+               else ""))
+
+
+def _torsional_axial_status(result: AnalysisResult) -> str:
+    """The family's stability verdict (its growth rates against the solve's bound)."""
+    family = result.torsional_axial
+    unstable = family.sweep.unstable
+    if unstable.any():
+        curves = sorted({int(j) + 1 for j in np.nonzero(unstable)[1]})
+        speeds = family.sweep.speed_rad_s[np.nonzero(unstable.any(axis=1))[0]]
+        return (f'<div class="status bad">UNSTABLE torsional/axial mode(s) '
+                f'{", ".join(f"T{c}" for c in curves)} grow between {_g(speeds.min())} and '
+                f"{_g(speeds.max())} rad/s.</div>")
+    return ('<div class="status ok">Torsional/axial family stable at every speed: no growth '
+            "rate exceeds the solve's error bound.</div>")
+
+
+def _torsional_axial_section(result: AnalysisResult) -> str:
+    """The torsional/axial family's tables: curves, critical speeds, resonances.
+
+    Empty for the lateral motion. Curves are named ``T<n>`` as in the figures.
+    """
+    family = getattr(result, "torsional_axial", None)
+    if family is None:
+        return ""
+    an = result.spec.analysis
+    operating = an.operating_range_rad_s
+    sweep = family.reported
+    curves = [(f"T{j + 1}", name, _frequency(sweep.frequency_hz[0, j]),
+               _frequency(sweep.frequency_hz[-1, j]),
+               _fixed(float(np.nanmin(sweep.damping_ratio[:, j], initial=np.inf))
+                      if np.isfinite(sweep.damping_ratio[:, j]).any() else None, 4),
+               "yes" if sweep.unstable[:, j].any() else "no")
+              for j, name in enumerate(sweep.curve_labels)]
+    criticals = []
+    for c in family.critical_speeds:
+        zeta, logdec = family.at_crossing(c)
+        criticals.append((f"T{c.mode}", c.label, _speed(c.speed_rad_s),
+                          f"{rpm(c.speed_rad_s):.0f}", _frequency(c.frequency_hz),
+                          _fixed(logdec, 3), _fixed(zeta, 4)))
+    rows = [(f"T{r.mode}", r.label, r.line, _speed(r.speed_rad_s),
+             f"{rpm(r.speed_rad_s):.0f}", _frequency(r.frequency_hz),
+             "" if operating is None else
+             ("yes" if operating[0] <= r.speed_rad_s <= operating[1] else "no"))
+            for r in family.resonances]
+    fixed = ", ".join(f"{f:g} Hz" for f in family.fixed_frequencies_hz) or "none"
+    out = ["<h2>Torsional/axial family</h2>",
+           f"<p>Axial and torsional modes (shaft <code>w</code>, <code>theta_z</code> and the "
+           f"flexible disks' ND = 0 modes; they do not whirl) at {sweep.speed_rad_s.size} "
+           f"speeds; engine orders {', '.join(map(str, family.engine_orders)) or 'none'}, "
+           f"fixed frequencies {fixed}. Figure <code>torsional_axial_campbell.png</code>; "
+           "data <code>torsional_axial_campbell.csv</code>, "
+           "<code>torsional_axial_resonances.csv</code>.</p>",
+           _torsional_axial_status(result),
+           _table(("curve", "label", "frequency at the first speed [Hz]",
+                   "frequency at the last speed [Hz]", "smallest damping ratio", "unstable"),
+                  curves, text_columns=(0, 1, 5)),
+           "<h3>Torsional/axial critical speeds (1x)</h3>",
+           _table(("curve", "label", "speed [rad/s]", "speed [rpm]", "frequency [Hz]",
+                   "log decrement", "damping ratio"), criticals, text_columns=(0, 1))
+           if criticals else "<p>No crossing of the 1x line in the speeds swept.</p>",
+           "<h3>Torsional/axial resonances</h3>",
+           _table(("curve", "label", "line", "speed [rad/s]", "speed [rpm]", "frequency [Hz]",
+                   "in operating range"), rows, text_columns=(0, 1, 2))
+           if rows else "<p>No crossing of an engine-order or fixed-frequency line.</p>"]
+    return "\n".join(out)
+
+
+def _torsional_axial_page(result: AnalysisResult, document: dict, *, figures, warnings,
+                          files) -> str:
+    """``report.html`` of ``motion = "torsional_axial"``: the family alone, self-contained.
+
+    The template's styles; the figures embedded (the Campbell diagram is the PNG, there
+    is no lateral sweep for the interactive one).
+    """
+    from .._version import __version__
+
+    spec, an = result.spec, result.spec.analysis
+    template = (resources.files("bladeshaft").joinpath("templates", "report.html")
+                .read_text(encoding="utf-8"))
+    style = template[template.index("<style>"):template.index("</style>") + len("</style>")]
+    speeds = an.speeds_rad_s
+    summary = _table(("quantity", "value"), [
+        ("model file", Path(spec.path).name), *_rotor_rows(result, document),
+        ("motion", f"{an.motion} (the lateral family is not solved)"),
+        ("speeds", f"{speeds.size} from {_speed(speeds[0])} to {_speed(speeds[-1])} rad/s "
+                   f"({rpm(speeds[0]):.0f} to {rpm(speeds[-1]):.0f} rpm)"),
+        ("axial/torsional coordinates", len(result.torsional_axial.sweep.coordinates)),
+        ("Coriolis / centrifugal stiffening", f"{an.coriolis} / {an.centrifugal_stiffening}"),
+    ], text_columns=(0, 1))
+    status = ""
+    if document.get("status") == "unverified":
+        failed = "; ".join(_e(line) for line in document.get("unverified", []))
+        status = (f'<div class="status bad">UNVERIFIED: solves beyond their error bound, no '
+                  f"numbers shown there: {failed}.</div>")
+    images = []
+    for path in figures:
+        data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
+        images.append(f'<figure><img alt="{_e(Path(path).name)}" '
+                      f'src="data:image/png;base64,{data}"><figcaption>'
+                      f"{_e(Path(path).name)}</figcaption></figure>")
+    warn = ("<ul class=\"warnings\">" + "".join(f"<li>{_e(w)}</li>" for w in warnings)
+            + "</ul>") if warnings else "<p>None.</p>"
+    title = _e(f"bladeshaft report: {Path(spec.path).name}")
+    return "\n".join([
+        "<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
+        f'<meta name="generator" content="bladeshaft {_e(__version__)}">',
+        f"<title>{title}</title>", style, "</head>", "<body>", f"<h1>{title}</h1>",
+        f'<div class="provenance">{_provenance_line(document, spec)}</div>', status,
+        "<h2>Model</h2>", summary, _torsional_axial_section(result), "<h2>Warnings</h2>",
+        warn, "<h2>Figures</h2>",
+        "\n".join(images) or "<p>No figures were drawn (<code>--no-plots</code>).</p>",
+        "<h2>Files</h2>", "<ul class=\"files\">" + "".join(
+            f'<li><a href="{_e(f)}"><code>{_e(f)}</code></a></li>' for f in files) + "</ul>",
+        "</body>", "</html>", ""])
 
 
 def write_report(path: str | Path, result: AnalysisResult, document: dict, *,

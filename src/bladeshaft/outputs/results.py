@@ -62,7 +62,8 @@ if TYPE_CHECKING:
     from ..analysis import AnalysisResult, StiffnessCase
 
 __all__ = ["sweep_dict", "sweep_verification", "unverified_sweeps", "results_document",
-           "write_results", "write_resonance_table", "write_analysis"]
+           "write_results", "write_resonance_table", "write_analysis", "torsional_axial_dict",
+           "write_torsional_axial_campbell_csv", "write_torsional_axial_resonance_table"]
 
 
 def _finite(x):
@@ -181,7 +182,9 @@ def sweep_verification(sweep: Sweep) -> dict:
 
 def unverified_sweeps(result: AnalysisResult) -> list[str]:
     """One phrase per sweep of ``result`` with points that fail their bound."""
-    sweeps = [("campbell", result.campbell)] + list(result.uncoupled.items())
+    # motion = "torsional_axial": no lateral sweep, its own check below
+    sweeps = ([("campbell", result.campbell)] if result.campbell is not None else []) \
+        + list(result.uncoupled.items())
     for case in result.stiffness_cases:
         name = f"stiffness sweep at {case.speed_rad_s:g} rad/s, b = {case.n_modes}"
         sweeps.append((name, case.coupled))
@@ -197,7 +200,185 @@ def unverified_sweeps(result: AnalysisResult) -> list[str]:
             more = f" and {len(values) - 5} more" if len(values) > 5 else ""
             out.append(f"{name}: modes {', '.join(map(str, modes[:10]))}"
                        f"{' ...' if len(modes) > 10 else ''} at {shown}{more} {unit}")
+    family = getattr(result, "torsional_axial", None)
+    if family is not None:
+        bad = np.argwhere(~torsional_axial_verified(family.reported))
+        if bad.size:
+            values = sorted({float(family.sweep.speed_rad_s[i]) for i in bad[:, 0]})
+            modes = sorted({int(j) + 1 for j in bad[:, 1]})
+            out.append("torsional/axial campbell: modes "
+                       + ", ".join(map(str, modes[:10])) + (" ..." if len(modes) > 10 else "")
+                       + " at " + ", ".join(f"{v:g}" for v in values[:5])
+                       + (f" and {len(values) - 5} more" if len(values) > 5 else "")
+                       + " rad/s")
     return out
+
+
+# -- the torsional/axial family (``[analysis] motion`` not lateral) --------------------------
+
+def torsional_axial_verified(sweep) -> np.ndarray:
+    """(K, n) mask of a torsional/axial sweep's points whose backward error is in bound.
+
+    The bound of the lateral sweeps (:data:`bladeshaft.solve.band.BACKWARD_ERROR_BOUND`);
+    no number is written for a point beyond it.
+    """
+    from ..solve.band import BACKWARD_ERROR_BOUND
+
+    return ~(sweep.residual > BACKWARD_ERROR_BOUND)
+
+
+def _blade_share(sweep) -> np.ndarray:
+    """(K, n) the flexible disks' ND = 0 modes' share of each mode's kinetic energy."""
+    pick = [g for g, name in enumerate(sweep.groups) if name.endswith(" ND0")]
+    return sweep.shares[:, pick, :].sum(axis=1)
+
+
+def _in_range(speed: float, operating) -> bool | None:
+    return None if operating is None else bool(operating[0] <= speed <= operating[1])
+
+
+def torsional_axial_dict(result: AnalysisResult) -> dict:
+    """``results.json``'s ``torsional_axial``: the family's curves, crossings and stability.
+
+    Per-point lists ``[K][n]`` as the lateral ones (each row ascending in frequency at its
+    speed, ``curve`` the 1-based tracked curve of each entry): ``frequency_hz``,
+    ``growth_rate_1_s``, ``log_decrement``, ``damping_ratio`` (null for a mode that does
+    not oscillate: a free twist or translation), ``unstable``, ``growth_rate_tolerance_1_s``,
+    ``label`` (``"fan ND0 + shaft torsion"``), ``axial_share``, ``torsion_share``,
+    ``blade_share`` (kinetic-energy shares of the shaft's ``w``, its ``theta_z`` and the
+    disks' ND = 0 modes), ``backward_error``; ``curve_labels`` (one per curve), ``groups``,
+    ``coordinates``, ``n_modes_reported``, ``engine_orders``, ``fixed_frequencies_hz``,
+    ``coriolis``, ``centrifugal_stiffening``, ``any_unstable`` (every computed curve),
+    ``resonances`` (``mode``, ``line`` ``"2x"`` / ``"100 Hz"``, ``order`` or
+    ``fixed_frequency_hz`` (the other null), ``speed_rad_s``, ``speed_rpm``,
+    ``frequency_hz``, ``label``, and with an operating range ``in_operating_range``),
+    ``critical_speeds`` (crossings of the 1x line: ``mode``, ``speed_rad_s``,
+    ``speed_rpm``, ``frequency_hz``, ``label``, ``damping_ratio``, ``log_decrement``) and
+    ``verification`` (``max_backward_error``, ``backward_error_bound``, ``verified``,
+    ``failed``).
+    """
+    from ..solve.band import BACKWARD_ERROR_BOUND
+
+    family = result.torsional_axial
+    an = result.spec.analysis
+    sweep = family.reported
+    ok = torsional_axial_verified(sweep)
+    freq = np.where(ok, sweep.frequency_hz, np.nan)
+    order = np.argsort(np.where(np.isfinite(freq), freq, np.inf), axis=1, kind="stable")
+    take = lambda a: np.take_along_axis(np.asarray(a), order, axis=1)  # noqa: E731
+    masked = lambda a: [_finite(r) for r in take(np.where(ok, a, np.nan))]  # noqa: E731
+    groups = list(sweep.groups)
+    share = {"axial_share": sweep.shares[:, groups.index("shaft axial"), :],
+             "torsion_share": sweep.shares[:, groups.index("shaft torsion"), :],
+             "blade_share": _blade_share(sweep)}
+    finite = sweep.residual[np.isfinite(sweep.residual)]
+    operating = an.operating_range_rad_s
+    resonances = []
+    for r in family.resonances:
+        entry = {"mode": r.mode, "line": r.line, "order": r.order,
+                 "fixed_frequency_hz": r.fixed_frequency_hz, "speed_rad_s": r.speed_rad_s,
+                 "speed_rpm": rpm(r.speed_rad_s), "frequency_hz": r.frequency_hz,
+                 "label": r.label}
+        if operating is not None:
+            entry["in_operating_range"] = _in_range(r.speed_rad_s, operating)
+        resonances.append(entry)
+    criticals = []
+    for c in family.critical_speeds:
+        zeta, logdec = family.at_crossing(c)
+        criticals.append(_clean({"mode": c.mode, "speed_rad_s": c.speed_rad_s,
+                                 "speed_rpm": rpm(c.speed_rad_s),
+                                 "frequency_hz": c.frequency_hz, "label": c.label,
+                                 "damping_ratio": zeta, "log_decrement": logdec}))
+    bad = np.argwhere(~ok)
+    return {
+        "frame": "fixed",
+        "speed_rad_s": _finite(sweep.speed_rad_s),
+        "frequency_hz": masked(sweep.frequency_hz),
+        "growth_rate_1_s": masked(sweep.growth_rate_1_s),
+        "log_decrement": masked(sweep.log_decrement),
+        "damping_ratio": masked(sweep.damping_ratio),
+        "unstable": take(sweep.unstable & ok).tolist(),
+        "growth_rate_tolerance_1_s": masked(sweep.growth_rate_tolerance_1_s),
+        "curve": (order + 1).tolist(),
+        "label": take(sweep.label).tolist(),
+        **{k: [_finite(row) for row in take(v)] for k, v in share.items()},
+        "backward_error": [_finite(row) for row in take(sweep.residual)],
+        "curve_labels": sweep.curve_labels,
+        "groups": groups,
+        "coordinates": list(sweep.coordinates),
+        "n_modes_reported": family.n_modes,
+        "engine_orders": list(family.engine_orders),
+        "fixed_frequencies_hz": list(family.fixed_frequencies_hz),
+        "coriolis": an.coriolis,
+        "centrifugal_stiffening": an.centrifugal_stiffening,
+        "any_unstable": family.any_unstable,
+        "resonances": resonances,
+        "critical_speeds": criticals,
+        "verification": {
+            "max_backward_error": float(finite.max()) if finite.size else None,
+            "backward_error_bound": BACKWARD_ERROR_BOUND,
+            "verified": bad.size == 0,
+            "failed": [{"speed_rad_s": float(sweep.speed_rad_s[i]), "mode": int(j) + 1}
+                       for i, j in bad]},
+    }
+
+
+def write_torsional_axial_campbell_csv(path: str | Path, result: AnalysisResult) -> Path:
+    """``torsional_axial_campbell.csv``: one row per speed and tracked curve.
+
+    Columns ``speed_rad_s, speed_rpm, mode`` (the tracked curve, 1-based),
+    ``frequency_hz, growth_rate_1_s, growth_rate_tolerance_1_s, log_decrement,
+    damping_ratio, axial_share, torsion_share, blade_share, label, unstable`` (names as
+    in ``results.json``'s ``torsional_axial``; empty cells where a point is unverified or
+    a mode does not oscillate). The lateral ``campbell.csv`` is untouched.
+    """
+    import pandas as pd
+
+    sweep = result.torsional_axial.reported
+    ok = torsional_axial_verified(sweep)
+    count, n = sweep.frequency_hz.shape
+
+    def flat(a, mask=True):
+        a = np.asarray(a)
+        return (np.where(ok, a, np.nan) if mask else a).reshape(count * n)
+
+    groups = list(sweep.groups)
+    columns = {"speed_rad_s": np.repeat(sweep.speed_rad_s, n),
+               "speed_rpm": rpm(np.repeat(sweep.speed_rad_s, n)),
+               "mode": np.tile(np.arange(1, n + 1), count)}
+    for name in ("frequency_hz", "growth_rate_1_s", "growth_rate_tolerance_1_s",
+                 "log_decrement", "damping_ratio"):
+        columns[name] = flat(getattr(sweep, name))
+    columns["axial_share"] = flat(sweep.shares[:, groups.index("shaft axial"), :])
+    columns["torsion_share"] = flat(sweep.shares[:, groups.index("shaft torsion"), :])
+    columns["blade_share"] = flat(_blade_share(sweep))
+    columns["label"] = flat(sweep.label, mask=False)
+    columns["unstable"] = flat(sweep.unstable & ok, mask=False)
+    path = Path(path)
+    pd.DataFrame(columns).to_csv(path, index=False)
+    return path
+
+
+def write_torsional_axial_resonance_table(path: str | Path, result: AnalysisResult) -> Path:
+    """``torsional_axial_resonances.csv``: the family's crossings, as ``results.json``'s.
+
+    Columns ``mode, line, order, fixed_frequency_hz, speed_rad_s, speed_rpm,
+    frequency_hz, in_operating_range, label`` (``order`` empty on a fixed-frequency
+    line, ``fixed_frequency_hz`` empty on an engine-order one; ``in_operating_range``
+    empty without an operating range). The lateral ``resonances.csv`` is untouched.
+    """
+    operating = result.spec.analysis.operating_range_rad_s
+    lines = ["mode,line,order,fixed_frequency_hz,speed_rad_s,speed_rpm,frequency_hz,"
+             "in_operating_range,label"]
+    for r in result.torsional_axial.resonances:
+        inside = _in_range(r.speed_rad_s, operating)
+        lines.append(f"{r.mode},{r.line},{'' if r.order is None else r.order},"
+                     f"{'' if r.fixed_frequency_hz is None else f'{r.fixed_frequency_hz:g}'},"
+                     f"{r.speed_rad_s:.4f},{rpm(r.speed_rad_s):.2f},{r.frequency_hz:.4f},"
+                     f"{'' if inside is None else inside},{r.label}")
+    path = Path(path)
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
 
 
 def _stiffness_case(case: StiffnessCase) -> dict:
@@ -386,6 +567,8 @@ def results_document(result: AnalysisResult, *, command: str | None = None) -> d
     a folder that only becomes visible once every output is in it
     (:mod:`bladeshaft.outputs.folder`).
     """
+    if result.campbell is None:  # motion = "torsional_axial": no lateral family
+        return _torsional_axial_document(result, command)
     out = sweep_dict(result.reported)
     out["any_unstable"] = bool(result.campbell.unstable.any())
     out["band"] = band_summary(result)
@@ -453,9 +636,36 @@ def results_document(result: AnalysisResult, *, command: str | None = None) -> d
             "stations": [{"shaft": a, "station": int(b)} for a, b in frf.stations],
             "max_relative_residual": float(finite.max()) if finite.size else None,
             "verified": bool(frf.verified.all())}
+    if getattr(result, "torsional_axial", None) is not None:  # motion = "all"
+        out["motion"] = result.spec.analysis.motion
+        out["torsional_axial"] = torsional_axial_dict(result)
     failures = unverified_sweeps(result) + spool_response_failures(result)
     out["status"] = "complete" if not failures else "unverified"
     if failures:  # which sweeps, speeds and modes failed their check (no numbers there)
+        out["unverified"] = failures
+    out["provenance"] = provenance(result, command)
+    out["units"] = {name: units_of(name) for name in _UNITS}
+    return out
+
+
+def _torsional_axial_document(result: AnalysisResult, command: str | None) -> dict:
+    """``results.json`` of ``motion = "torsional_axial"``: the family, no lateral keys.
+
+    ``motion``, ``torsional_axial`` (:func:`torsional_axial_dict`), ``model``,
+    ``operating_range_rad_s``, ``status`` / ``unverified``, ``provenance``, ``units``; the
+    lateral contract keys (``frequency_hz``, ``whirl``, ...) are absent, as no lateral
+    family was solved (a reader of the lateral keys fails by name, never reads torsional
+    curves as whirling ones).
+    """
+    out = {"motion": result.spec.analysis.motion,
+           "torsional_axial": torsional_axial_dict(result),
+           "model": _model_summary(result)}
+    operating = result.spec.analysis.operating_range_rad_s
+    if operating is not None:
+        out["operating_range_rad_s"] = list(operating)
+    failures = unverified_sweeps(result)
+    out["status"] = "complete" if not failures else "unverified"
+    if failures:
         out["unverified"] = failures
     out["provenance"] = provenance(result, command)
     out["units"] = {name: units_of(name) for name in _UNITS}
@@ -661,12 +871,20 @@ def write_analysis(out_dir: str | Path, result: AnalysisResult, *,
     """The data files of an analysis into ``out_dir``; returns the ``results.json`` document.
 
     ``results.json``, ``resonances.csv``, and the Campbell sweep as ``campbell.nc`` and
-    ``campbell.csv`` (:mod:`bladeshaft.outputs.labelled`).
+    ``campbell.csv`` (:mod:`bladeshaft.outputs.labelled`); with ``motion`` not lateral
+    also ``torsional_axial_campbell.csv`` and ``torsional_axial_resonances.csv``, and with
+    ``motion = "torsional_axial"`` only those and ``results.json``.
     """
     from .labelled import write_campbell_csv, write_campbell_netcdf
 
     out = Path(out_dir)
     document = results_document(result, command=command)
+    if getattr(result, "torsional_axial", None) is not None:  # motion not lateral
+        write_torsional_axial_campbell_csv(out / "torsional_axial_campbell.csv", result)
+        write_torsional_axial_resonance_table(out / "torsional_axial_resonances.csv", result)
+    if result.campbell is None:  # motion = "torsional_axial": no lateral files
+        write_results(out / "results.json", document)
+        return document
     write_resonance_table(out / "resonances.csv", result)
     if result.spool_responses:
         write_spool_response_table(out / "spool_response.csv", result)

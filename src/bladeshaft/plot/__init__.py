@@ -28,6 +28,7 @@ from .campbell import (
     stability_diagram,
     stiffness_case_diagram,
     stiffness_diagram,
+    torsional_axial_campbell_diagram,
 )
 from .convergence import convergence_diagram, strip_convergence_diagram, study_summary_diagram
 from .figures import (
@@ -76,4 +77,5 @@ __all__ = [
     "stability_diagram",
     "study_summary_diagram",
     "blade_stress_diagram",
+    "torsional_axial_campbell_diagram",
 ]

@@ -44,7 +44,7 @@ if TYPE_CHECKING:
 
 __all__ = ["campbell_diagram", "stiffness_diagram", "interference_diagram",
            "stiffness_case_diagram", "critical_speed_map_diagram", "critical_speed_diagram",
-           "stability_diagram", "eigenvalue_diagram"]
+           "stability_diagram", "eigenvalue_diagram", "torsional_axial_campbell_diagram"]
 
 
 def _tracked_curves(ax, x, sweep: Sweep, top: float, *, labels: bool = True,
@@ -529,3 +529,152 @@ def eigenvalue_diagram(solution: ModalSolution, *, ax=None,
     return _finish(ax, _labelled(ax), xlabel="growth rate Re(λ) [1/s]",
                    ylabel=f"damped natural frequency [Hz] ({solution.frame} frame)",
                    title=title or f"modes at Ω = {solution.speed_rad_s:g} rad/s")
+
+
+_LATERAL_COLOUR = "#7f9fbf"
+"""The lateral family in a diagram of both families: one thin steel blue for every curve
+(whirl by line style), so the torsional/axial curves keep the colours."""
+
+_MAX_RESONANCE_NOTES = 12
+"""Resonances of a torsional/axial diagram annotated with their line and mode label (the
+1x and fixed-frequency ones first); past it they are only marked."""
+
+
+def torsional_axial_campbell_diagram(
+    sweep,
+    *,
+    ax=None,
+    engine_orders: Sequence[int] = (),
+    fixed_frequencies_hz: Sequence[float] = (),
+    resonances: Sequence = (),
+    critical_speeds: Sequence = (),
+    lateral: Sweep | None = None,
+    max_frequency_hz: float | None = None,
+    operating_range_rad_s: tuple[float, float] | None = None,
+    rpm_axis: bool = True,
+    title: str | None = None,
+):
+    """The torsional/axial Campbell diagram: frequencies [Hz] against spin speed.
+
+    Parameters
+    ----------
+    sweep : bladeshaft.torsional_axial.TorsionalAxialSweep
+        The tracked axial/torsional curves: each its own colour, solid (these modes do
+        not whirl), legend ``"T3: fan ND0 + shaft torsion"``.
+    engine_orders : sequence of int
+        Lines ``f = k Omega / 2 pi``, thin black, labelled ``kEO``.
+    fixed_frequencies_hz : sequence of float
+        Horizontal lines ``f = f_0`` [Hz], dashed black, labelled ``"100 Hz"``.
+    resonances : sequence of TorsionalAxialResonance
+        Marked as open circles, the first :data:`_MAX_RESONANCE_NOTES` annotated with
+        their line and mode label.
+    critical_speeds : sequence of TorsionalAxialResonance
+        The crossings of the 1x line, marked as crosses (the 1x line drawn if order 1 is
+        not among ``engine_orders``).
+    lateral : Sweep, optional
+        The lateral family of the same rotor (``motion = "all"``), drawn in one thin
+        steel blue, forward whirl solid and backward dashed, so the legend tells the two
+        families apart.
+    max_frequency_hz : float, optional
+        Cap of the frequency axis [Hz] (default as :func:`campbell_diagram`, with the fixed
+        frequencies shown).
+    operating_range_rad_s : (low, high), optional
+        Shaded speed band [rad/s].
+    rpm_axis : bool
+        A second speed axis in rpm on top.
+    title : str, optional
+    """
+    ax = _axes(ax, top_axis=rpm_axis)
+    speed = np.asarray(sweep.speed_rad_s, dtype=float)
+    fixed = [float(f) for f in fixed_frequencies_hz]
+    everything = (sweep.frequency_hz if lateral is None else
+                  np.concatenate([sweep.frequency_hz, lateral.frequency_hz], axis=1))
+    top = campbell_top_hz(everything, speed, list(engine_orders), max_frequency_hz)
+    if fixed and max_frequency_hz is None:  # a fixed line above the curves is still shown
+        top = max(top, 1.1 * max(fixed))
+    entries = _range_entries(ax, operating_range_rad_s)
+    if lateral is not None:
+        xs_f, ys_f, xs_b, ys_b = [], [], [], []
+        for j in range(lateral.n_modes):
+            y = lateral.frequency_hz[:, j]
+            if np.nanmin(y, initial=np.inf) > top:
+                continue
+            fw, bw = whirl_masks(lateral.forward_fraction[:, j])
+            xs_f.append(lateral.speed_rad_s)
+            ys_f.append(np.where(fw, y, np.nan))
+            xs_b.append(lateral.speed_rad_s)
+            ys_b.append(np.where(bw, y, np.nan))
+        ax.plot(*_with_gaps(xs_f, ys_f), color=_LATERAL_COLOUR, lw=_UNCOUPLED_LW, ls="-")
+        ax.plot(*_with_gaps(xs_b, ys_b), color=_LATERAL_COLOUR, lw=_UNCOUPLED_LW, ls="--")
+        entries.append((_proxy(color=_LATERAL_COLOUR, lw=_UNCOUPLED_LW),
+                        f"lateral family ({lateral.n_modes} curves): forward whirl solid"))
+        entries.append((_proxy(color=_LATERAL_COLOUR, lw=_UNCOUPLED_LW, ls="--"),
+                        "lateral family: backward whirl dashed"))
+    xs, ys = [], []
+    for k in engine_orders:
+        s_end = min(speed[-1], top * 2 * np.pi / k)
+        xs.append([speed[0], s_end])
+        ys.append([k * speed[0] / (2 * np.pi), k * s_end / (2 * np.pi)])
+        at_top = s_end < speed[-1]
+        ax.annotate(f"{k}EO", (s_end, k * s_end / (2 * np.pi)), fontsize=7, ha="right",
+                    va="top" if at_top else "bottom",
+                    xytext=(-3, -2) if at_top else (-3, 2), textcoords="offset points")
+    if xs:
+        ax.plot(*_with_gaps(xs, ys), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
+        entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6),
+                        "engine orders kΩ (kEO)"))
+    if critical_speeds and 1 not in engine_orders:
+        ax.plot(speed, speed / (2 * np.pi), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
+    shown_fixed = [f for f in fixed if f <= top]
+    for f in shown_fixed:
+        ax.axhline(f, color=ENGINE_ORDER_COLOUR, lw=0.8, ls=(0, (6, 3)), alpha=0.8)
+        ax.annotate(f"{f:g} Hz", (speed[0], f), fontsize=7, ha="left", va="bottom",
+                    xytext=(3, 2), textcoords="offset points")
+    if shown_fixed:
+        entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.8, ls=(0, (6, 3)), alpha=0.8),
+                        "fixed frequencies (e.g. twice the grid's)"))
+    names = sweep.curve_labels
+    unstable = sweep.unstable
+    unstable_x, unstable_y = [], []
+    for j in range(sweep.n_modes):
+        y = sweep.frequency_hz[:, j]
+        if np.nanmin(y, initial=np.inf) > top or np.nanmax(y, initial=0.0) <= 0.0:
+            continue  # above the cap, or a free twist / translation at 0 Hz
+        colour, style, _ = curve_style(j)
+        ax.plot(speed, y, color=colour, ls=style, lw=_CURVE_LW)
+        entries.append((_proxy(color=colour, ls=style, lw=_CURVE_LW), f"T{j + 1}: {names[j]}"))
+        if np.any(unstable[:, j]):
+            unstable_x.append(speed)
+            unstable_y.append(np.where(unstable[:, j], y, np.nan))
+    if unstable_x:
+        ax.plot(*_with_gaps(unstable_x, unstable_y), color=UNSTABLE_COLOUR,
+                lw=_CURVE_LW + 2.5, alpha=0.45, solid_capstyle="round")
+        entries.append((_proxy(color=UNSTABLE_COLOUR, lw=4, alpha=0.45),
+                        "unstable (growth rate > 0)"))
+    for group, inside, name in resonance_groups(resonances, top, operating_range_rad_s):
+        size, colour = (5, "k") if inside else (3, "0.55")
+        if group:
+            ax.plot([r.speed_rad_s for r in group], [r.frequency_hz for r in group],
+                    ls="none", marker="o", ms=size, mfc="none", mec=colour)
+            entries.append((_proxy(ls="none", marker="o", ms=size, mfc="none", mec=colour),
+                            name))
+    # the crossings that matter most first: the critical speeds and the fixed lines
+    noted = sorted((r for r in resonances if r.frequency_hz <= top),
+                   key=lambda r: (r.order not in (None, 1), r.speed_rad_s))
+    for r in noted[:_MAX_RESONANCE_NOTES]:
+        ax.annotate(f"{r.line}: T{r.mode} {r.label}", (r.speed_rad_s, r.frequency_hz),
+                    fontsize=6, xytext=(4, 4), textcoords="offset points", color="0.15")
+    if critical_speeds:
+        ax.plot([c.speed_rad_s for c in critical_speeds],
+                [c.frequency_hz for c in critical_speeds], ls="none", marker="x", ms=7,
+                mew=1.6, color="k")
+        entries.append((_proxy(ls="none", marker="x", ms=7, mew=1.6, color="k"),
+                        "torsional/axial critical speed (1x)"))
+    ax.set_xlim(speed[0], speed[-1])
+    ax.set_ylim(0, top)
+    if rpm_axis:
+        _rpm_axis(ax)
+    default = ("Campbell diagram: torsional/axial (T) and lateral families" if lateral
+               is not None else "Campbell diagram: torsional/axial family")
+    return _finish(ax, entries, xlabel="spin speed Ω [rad/s]",
+                   ylabel="natural frequency [Hz] (fixed frame)", title=title or default)

@@ -15,6 +15,7 @@ from .campbell import (
     critical_speed_map_diagram,
     interference_diagram,
     stiffness_case_diagram,
+    torsional_axial_campbell_diagram,
 )
 from .convergence import convergence_diagram, strip_convergence_diagram
 from .response import (
@@ -40,7 +41,9 @@ __all__ = ["figure_names", "response_figure_names", "response_figures", "main_jo
 
 def figure_names(result: AnalysisResult) -> list[str]:
     """File names of :func:`main_job_figures`, in order, without drawing anything."""
-    names = ["campbell.png"]
+    if result.campbell is None:  # motion = "torsional_axial": the family alone
+        return torsional_axial_figure_names(result)
+    names = ["campbell.png", *torsional_axial_figure_names(result)]
     if result.critical_speed_map is not None:
         names.append("critical_speed_map.png")
     names += [f"shaft_line_{i + 1}.png" for i in range(len(result.shapes))]
@@ -56,6 +59,31 @@ def figure_names(result: AnalysisResult) -> list[str]:
     if getattr(result, "spool_responses", ()):
         names.append("spool_response.png")
     return names + response_figure_names(result)
+
+
+def torsional_axial_figure_names(result: AnalysisResult) -> list[str]:
+    """``torsional_axial_campbell.png`` (motion not lateral), and with ``motion = "all"``
+    ``campbell_all.png`` (both families in one diagram); nothing for the lateral motion."""
+    if getattr(result, "torsional_axial", None) is None:
+        return []
+    return ["torsional_axial_campbell.png"] + (["campbell_all.png"]
+                                               if result.campbell is not None else [])
+
+
+def torsional_axial_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
+    """The torsional/axial Campbell diagram and (``motion = "all"``) the one of both."""
+    family = result.torsional_axial
+    an = result.spec.analysis
+    common = dict(engine_orders=family.engine_orders,
+                  fixed_frequencies_hz=family.fixed_frequencies_hz,
+                  resonances=family.resonances, critical_speeds=family.critical_speeds,
+                  operating_range_rad_s=an.operating_range_rad_s,
+                  max_frequency_hz=getattr(an, "max_frequency_hz", None))
+    names = iter(torsional_axial_figure_names(result))
+    yield next(names), torsional_axial_campbell_diagram(family.reported, **common)
+    if result.campbell is not None:
+        yield next(names), torsional_axial_campbell_diagram(family.reported,
+                                                            lateral=result.reported, **common)
 
 
 def _spool_response_stations(result: AnalysisResult):
@@ -155,12 +183,19 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     """Every figure of the main job as ``(file name, axes)``, drawn one at a time."""
     an = result.spec.analysis
     cap = getattr(an, "max_frequency_hz", None)
+    if result.campbell is None:  # motion = "torsional_axial"
+        yield from torsional_axial_figures(result)
+        return
     names = iter(figure_names(result))
     yield next(names), campbell_diagram(
         result.reported, engine_orders=an.engine_orders, resonances=result.resonances,
         critical_speeds=result.critical_speeds, uncoupled=dict(result.uncoupled.items()),
         operating_range_rad_s=an.operating_range_rad_s, max_frequency_hz=cap,
         engine_order_lines=engine_order_lines(an))
+    for _ in torsional_axial_figure_names(result):
+        next(names)
+    if getattr(result, "torsional_axial", None) is not None:  # motion = "all"
+        yield from torsional_axial_figures(result)
     if result.critical_speed_map is not None:
         yield next(names), critical_speed_map_diagram(
             result.critical_speed_map, operating_range_rad_s=an.operating_range_rad_s,
