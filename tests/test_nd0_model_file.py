@@ -150,10 +150,15 @@ def test_a_flexible_disk_takes_its_nd0_set_from_disk_npz(tmp_path):
     assert load(lateral, tmp_path).rotor.disks[0].nd0 is None
 
 
-def test_the_main_job_refuses_the_motion_by_name(tmp_path):
+def test_the_main_job_solves_both_families_with_motion_all(tmp_path):
+    # the one-inertia closed forms of the first test, now from the main job
     model = load(doc_of(analysis={"speeds_rad_s": [0.0, 100.0], "motion": "all"}), tmp_path)
-    with pytest.raises(ModelError, match=r"analysis.motion = 'all'.*not built yet"):
-        run(model)
+    result = run(model)
+    assert result.campbell is not None and result.torsional_axial is not None
+    axial = np.sqrt((E * A / L + 3.0e8) / 40.0) / (2 * np.pi)
+    twist = np.sqrt((G * J / L + 2.0e5) / 0.9) / (2 * np.pi)
+    for row in result.torsional_axial.reported.frequency_hz:
+        np.testing.assert_allclose(np.sort(row), sorted([axial, twist]), rtol=1e-12)
 
 
 def _bearing(**keys):
