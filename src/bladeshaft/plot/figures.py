@@ -62,8 +62,11 @@ def figure_names(result: AnalysisResult) -> list[str]:
 
 
 def torsional_axial_figure_names(result: AnalysisResult) -> list[str]:
-    """``torsional_axial_campbell.png`` (motion not lateral), and with ``motion = "all"``
-    ``campbell_all.png`` (both families in one diagram); nothing for the lateral motion."""
+    """The torsional/axial figures' names: none for the lateral motion.
+
+    ``torsional_axial_campbell.png`` (motion not lateral), and with ``motion = "all"``
+    ``campbell_all.png`` (both families in one diagram).
+    """
     if getattr(result, "torsional_axial", None) is None:
         return []
     return ["torsional_axial_campbell.png"] + (["campbell_all.png"]

@@ -1,0 +1,201 @@
+"""The drive-train example (``examples/drive_train``) end to end, against independent models.
+
+``bladeshaft analyze`` on the shipped model file (``motion = "all"``), then:
+
+- its torsional/axial curves against :func:`~bladeshaft.torsional_axial.
+  torsional_axial_campbell` on the same rotor built by hand in Python (the fan's ND = 0
+  set generated afresh from the truss, not read from ``disk.npz``): the model file, the
+  main job and its writers add nothing;
+- a rigid-fan variant of the file (the fan a rigid disk of its mass and polar inertia)
+  through the main job against a train assembled here in numpy (two-node bar elements,
+  consistent mass, the thrust bearing, the coupling, the inertias; state space with
+  every damper): the frequencies, and the critical speeds ``Omega = omega_d`` (curves of
+  rigid disks do not depend on the speed, so the 1x crossing is exact);
+- the flexible fan's lowest train mode (fan against generator, about 35 Hz, far below
+  the blades' 80 Hz) within 3 % below the rigid fan's, as blade flexibility lowers it;
+- the blade-dominated mode (``fan ND0``) crossing the 120 Hz line where a direct solve
+  puts it.
+"""
+
+import json
+import re
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from bladeshaft import truss as lumped
+from bladeshaft.cli import main
+from bladeshaft.inputs import load_model
+from bladeshaft.model import MountedDisk, RigidDisk, Rotor
+from bladeshaft.shaft import BeamShaft, Bearing, TorsionalCoupling
+from bladeshaft.torsional_axial import (
+    assemble_torsional_axial,
+    torsional_axial_campbell,
+    torsional_axial_modes,
+)
+
+EXAMPLE = Path(__file__).parents[1] / "examples" / "drive_train"
+SPEC = tomllib.loads((EXAMPLE / "model.toml").read_text())
+
+
+@pytest.fixture(scope="module")
+def job(tmp_path_factory):
+    out = tmp_path_factory.mktemp("drive_train") / "out"
+    assert main(["analyze", str(EXAMPLE / "model.toml"), "--out", str(out), "--quiet"]) == 0
+    return out, json.loads((out / "results.json").read_text())
+
+
+def _rotor(fan) -> Rotor:
+    """The example's rotor from its model file's numbers, built in Python."""
+    s = SPEC["shaft"]
+    shaft = BeamShaft(positions_m=np.array(s["positions_m"]),
+                      outer_diameter_m=np.array(s["outer_diameter_m"]),
+                      inner_diameter_m=np.array(s["inner_diameter_m"]),
+                      youngs_modulus_pa=s["youngs_modulus_pa"],
+                      shear_modulus_pa=s["shear_modulus_pa"], density_kg_m3=s["density_kg_m3"])
+    bearings = [Bearing(**{k: v for k, v in b.items() if k != "name"}, name=b["name"])
+                for b in SPEC["bearing"]]
+    g = SPEC["disk"][1]
+    generator = RigidDisk(g["station"], g["mass"], g["polar_inertia"], g["diametral_inertia"])
+    c = SPEC["torsional_coupling"][0]
+    coupling = TorsionalCoupling(c["station_a"], c["station_b"], c["stiffness_n_m_rad"],
+                                 c["damping_n_m_s_rad"], name=c["name"])
+    return Rotor(shaft=shaft, bearings=bearings, disks=[fan, generator],
+                 torsional_couplings=[coupling])
+
+
+def test_the_job_writes_both_families(job):
+    out, doc = job
+    assert doc["status"] == "complete" and doc["motion"] == "all"
+    assert "whirl" in doc and "critical_speeds" in doc  # the lateral job as ever
+    for name in ("campbell.png", "torsional_axial_campbell.png", "campbell_all.png",
+                 "torsional_axial_campbell.csv", "torsional_axial_resonances.csv",
+                 "report.html"):
+        assert (out / name).stat().st_size > 200, name
+    family = doc["torsional_axial"]
+    assert family["fixed_frequencies_hz"] == [100.0, 120.0]
+    assert not family["any_unstable"]
+
+
+def test_curves_are_the_core_sweep_of_the_rotor_built_by_hand(job):
+    _, doc = job
+    fan = lumped.fan_truss()
+    disk = load_model(EXAMPLE / "model.toml").rotor.disks[0].disk  # its ND = 1 pairs
+    nd0 = lumped.hub_fixed_nd0_modes(fan, 6, geometric_stiffness=True)
+    rotor = _rotor(MountedDisk(0, disk, "fan", nd0=nd0))
+    speeds = np.array(doc["torsional_axial"]["speed_rad_s"])
+    sweep = torsional_axial_campbell(rotor, speeds)
+    written = np.array(doc["torsional_axial"]["frequency_hz"], dtype=float)
+    mine = np.sort(sweep.frequency_hz, axis=1)
+    np.testing.assert_allclose(written[:, 1:], mine[:, 1:], rtol=1e-9)
+    assert abs(written[0, 0]) < 1e-6  # the free twist of the train (no torsional restraint)
+
+
+def _numpy_matrices(fan_mass, fan_ip):
+    """``M, C, K`` of the train with a rigid fan, assembled here (w, theta per station)."""
+    s = SPEC["shaft"]
+    z = np.array(s["positions_m"])
+    n = z.size
+    m, c, k = (np.zeros((2 * n, 2 * n)) for _ in range(3))
+    bar = np.array([[1.0, -1.0], [-1.0, 1.0]])
+    consistent = np.array([[2.0, 1.0], [1.0, 2.0]]) / 6.0
+    for e in range(n - 1):
+        le = z[e + 1] - z[e]
+        do, di = s["outer_diameter_m"][e], s["inner_diameter_m"][e]
+        area = np.pi * (do**2 - di**2) / 4
+        polar = np.pi * (do**4 - di**4) / 32
+        for dof, stiff, inertia in ((0, s["youngs_modulus_pa"] * area,
+                                     s["density_kg_m3"] * area),
+                                    (1, s["shear_modulus_pa"] * polar,
+                                     s["density_kg_m3"] * polar)):
+            idx = np.ix_([2 * e + dof, 2 * e + 2 + dof], [2 * e + dof, 2 * e + 2 + dof])
+            k[idx] += stiff / le * bar
+            m[idx] += inertia * le * consistent
+    g = SPEC["disk"][1]
+    for station, mass, ip in ((0, fan_mass, fan_ip), (g["station"], g["mass"],
+                                                      g["polar_inertia"])):
+        m[2 * station, 2 * station] += mass
+        m[2 * station + 1, 2 * station + 1] += ip
+    for b in SPEC["bearing"]:
+        w = 2 * b["station"]
+        k[w, w] += b.get("kzz", 0.0)
+        c[w, w] += b.get("czz", 0.0)
+    cp = SPEC["torsional_coupling"][0]
+    idx = np.ix_([2 * cp["station_a"] + 1, 2 * cp["station_b"] + 1],
+                 [2 * cp["station_a"] + 1, 2 * cp["station_b"] + 1])
+    k[idx] += cp["stiffness_n_m_rad"] * bar
+    c[idx] += cp["damping_n_m_s_rad"] * bar
+    return m, c, k
+
+
+def _numpy_train(fan_mass, fan_ip):
+    """Damped eigenvalues ``lambda`` (``Im > 0``, rising) of the rigid-fan train: state space."""
+    m, c, k = _numpy_matrices(fan_mass, fan_ip)
+    inv = np.linalg.inv(m)
+    size = m.shape[0]
+    state = np.block([[np.zeros_like(m), np.eye(size)], [-inv @ k, -inv @ c]])
+    lam = scipy.linalg.eigvals(state)
+    lam = lam[lam.imag > 1e-6]
+    return lam[np.argsort(lam.imag)]
+
+
+def test_rigid_fan_variant_against_a_train_assembled_here(tmp_path):
+    text = (EXAMPLE / "model.toml").read_text()
+    fan = load_model(EXAMPLE / "model.toml").rotor.disks[0].disk
+    rigid = (f'station = 0\nmass = {fan.total_mass_kg!r}\npolar_inertia = '
+             f'{fan.polar_inertia_kg_m2!r}\ndiametral_inertia = {fan.diametral_inertia_kg_m2!r}'
+             '\nname = "fan"')
+    text = re.sub(r'station = 0\nmodes = "disk.npz"[^\n]*\nname = "fan"', rigid, text)
+    text = text.replace('motion = "all"', 'motion = "torsional_axial"')
+    (tmp_path / "model.toml").write_text(text)
+    out = tmp_path / "out"
+    assert main(["analyze", str(tmp_path / "model.toml"), "--out", str(out), "--quiet",
+                 "--no-plots"]) == 0
+    family = json.loads((out / "results.json").read_text())["torsional_axial"]
+    lam = _numpy_train(fan.total_mass_kg, fan.polar_inertia_kg_m2)
+    written = np.array(family["frequency_hz"], dtype=float)
+    for row in written:  # every speed: rigid disks' curves do not depend on it
+        np.testing.assert_allclose(row[1:], lam.imag / (2 * np.pi), rtol=1e-9)
+    speeds = np.array(family["speed_rad_s"])
+    below = lam.imag[lam.imag < speeds[-1]]
+    criticals = [c["speed_rad_s"] for c in family["critical_speeds"]]
+    np.testing.assert_allclose(criticals, below, rtol=1e-9)
+    zeta = -lam.real / np.abs(lam)
+    np.testing.assert_allclose([c["damping_ratio"] for c in family["critical_speeds"]],
+                               zeta[:below.size], rtol=1e-6)
+
+
+def test_blade_flexibility_lowers_the_train_mode_and_the_120_hz_crossing(job, tmp_path):
+    _, doc = job
+    fan = load_model(EXAMPLE / "model.toml").rotor.disks[0].disk
+    rigid = _numpy_train(fan.total_mass_kg, fan.polar_inertia_kg_m2)[0].imag / (2 * np.pi)
+    family = doc["torsional_axial"]
+    first = np.array(family["frequency_hz"], dtype=float)[0, 1]
+    assert family["label"][0][1] == "shaft torsion"
+    assert first < rigid  # the blades lag the hub below their own frequency: more inertia
+    # at rest, exactly: the fan's ND = 0 modes condensed onto its hub at the frequency
+    # itself (M_hub(omega) = M_hh + M_hq diag(omega^2 / (omega_n^2 - omega^2)) M_qh),
+    # the train above undamped, iterated to its fixed point
+    nd0 = load_model(EXAMPLE / "model.toml").rotor.disks[0].nd0
+    mass = nd0.integrals["mass"]
+    coupling = mass[:2, 2:]
+    omega_n2 = np.diag(nd0.elastic)[2:]
+    m, _, k = _numpy_matrices(mass[0, 0], mass[1, 1])
+    omega = 2 * np.pi * rigid
+    for _ in range(50):
+        added = coupling @ np.diag(omega**2 / (omega_n2 - omega**2)) @ coupling.T
+        mw = m.copy()
+        mw[:2, :2] += added
+        roots = np.sqrt(np.clip(scipy.linalg.eigvalsh(k, mw), 0.0, None))
+        omega = roots[np.argmin(np.abs(roots - omega))]
+    # the written frequency is damped (the gearbox's 300 N m s/rad): zeta^2 / 2 ~ 1e-5
+    np.testing.assert_allclose(first, omega / (2 * np.pi), rtol=1e-4)
+    (blade,) = [r for r in family["resonances"] if r["line"] == "120 Hz"]
+    assert blade["label"] == "fan ND0"
+    model = load_model(EXAMPLE / "model.toml")
+    modes = torsional_axial_modes(assemble_torsional_axial(model.rotor, blade["speed_rad_s"]))
+    assert np.min(np.abs(modes.frequencies_hz - 120.0)) < 1e-3 * 120.0
+    assert not [r for r in family["resonances"] if r["line"] == "100 Hz"]
