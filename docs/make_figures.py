@@ -3,7 +3,7 @@
     python docs/make_figures.py            # from the repository root; about a minute
 
 Each figure is the one ``bladeshaft analyze`` writes for an example (the E3-like fan, the
-two-stage rotor, the two-spool engine), the study summary of the README's grid on the
+two-stage rotor, the two-spool engine, the drive train's torsional/axial family), the study summary of the README's grid on the
 lumped fan (``bladeshaft study``, two local Dask workers) or one of the README's Python
 snippets, saved with PNG optimization (the pixels of the run's file, a smaller file). FE
 disks are cached in the user cache folder as by any run.
@@ -39,6 +39,8 @@ FROM_RUNS = {
     "two_stage_frf.png": ("two_stage", "frf.png"),
     "two_spool_campbell.png": ("two_spool", "campbell.png"),
     "two_spool_unbalance.png": ("two_spool", "spool_response.png"),
+    "drive_train_torsional_campbell.png": ("drive_train", "torsional_axial_campbell.png"),
+    "drive_train_campbell_all.png": ("drive_train", "campbell_all.png"),
 }
 STUDY = "lumped_fan_study_summary.png"
 STABILITY = "two_stage_stability.png"
