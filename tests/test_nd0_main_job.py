@@ -237,3 +237,25 @@ def test_lateral_only_tables_are_refused_with_torsional_axial(extra, match, tmp_
         load(doc, tmp_path)
     except ModelError as exc:  # only a complaint of the table itself, never of the motion
         assert "motion" not in str(exc)
+
+
+@pytest.mark.parametrize("body", ['[grid]\n"analysis.motion" = ["lateral", "all"]\n',
+                                  '[[case]]\n"analysis.motion" = "torsional_axial"\n'])
+def test_a_study_refuses_the_torsional_family_by_name(body, tmp_path):
+    from bladeshaft.study import StudyError, load_study
+    from tests.test_study import _base, _study
+
+    _base(tmp_path)
+    with pytest.raises(StudyError, match=r"a study sweeps the lateral family only"):
+        load_study(_study(tmp_path, body))
+
+
+def test_check_says_what_the_main_job_computes(tmp_path):
+    lines = model_summary_lines(load(two_inertias(fixed_frequencies_hz=[100.0]), tmp_path))
+    assert any(line.startswith("torsional/axial Campbell sweep") and "100 Hz" in line
+               for line in lines)
+    assert any(line.startswith("lateral family: not solved") for line in lines)
+    assert not any(line.startswith("estimated Campbell sweep") for line in lines)
+    both = model_summary_lines(load(two_inertias("all"), tmp_path))
+    assert any(line.startswith("estimated Campbell sweep") for line in both)
+    assert not any("refuse" in line for line in lines + both)

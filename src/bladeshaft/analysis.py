@@ -1169,7 +1169,8 @@ def model_summary_lines(spec, *, estimate: bool = True) -> list[str]:
             lines.append(f"{section}: asked for")
     for e in spec.excitations:
         lines.append(f"excitation: {e.name}")
-    if estimate:
+    # motion = "torsional_axial" solves no lateral sweep: no lateral estimate
+    if estimate and getattr(an, "motion", "lateral") != "torsional_axial":
         from .assembly import coefficients
         from .limits import check_sweep, sweep_seconds
         from .solve import natural_modes, single_threaded_blas

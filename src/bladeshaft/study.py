@@ -234,6 +234,22 @@ def _case_key(base_bytes: bytes, overrides, files: dict[str, str]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
+def _refuse_other_motions(path: Path, base: dict, rows) -> None:
+    """A study's cases are lateral Campbell sweeps: ``analysis.motion`` not lateral refused.
+
+    Sweeping only the lateral family of a model that asks for the torsional/axial one would
+    silently drop what it asks for (``bladeshaft analyze`` computes it).
+    """
+    analysis = base.get("analysis")
+    motions = {analysis.get("motion", "lateral") if isinstance(analysis, dict) else "lateral"}
+    motions |= {v for row in rows for k, v in row if k == "analysis.motion"}
+    other = sorted(str(m) for m in motions if m != "lateral")
+    if other:
+        raise StudyError(f"{path}: analysis.motion = {other[0]!r}: a study sweeps the lateral "
+                         "family only (its margins and critical speeds); run bladeshaft "
+                         "analyze for the torsional/axial family")
+
+
 def load_study(path: str | Path) -> Study:
     """Read and check a study file (module docstring).
 
@@ -305,6 +321,7 @@ def load_study(path: str | Path) -> Study:
     if len(rows) > MAX_STUDY_CASES:
         raise StudyError(f"{path}: {len(rows)} cases; at most {MAX_STUDY_CASES} "
                          "(bladeshaft.limits.MAX_STUDY_CASES)")
+    _refuse_other_motions(path, base, rows)
     keys = tuple(dict.fromkeys(k for row in rows for k, _ in row))
     study = Study(path=path, base_path=base_path, base=base, keys=keys, cases=())
     digests: dict[str, str] = {}  # each file hashed once, however many cases read it
