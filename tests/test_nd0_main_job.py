@@ -259,3 +259,22 @@ def test_check_says_what_the_main_job_computes(tmp_path):
     both = model_summary_lines(load(two_inertias("all"), tmp_path))
     assert any(line.startswith("estimated Campbell sweep") for line in both)
     assert not any("refuse" in line for line in lines + both)
+
+
+def test_the_family_files_use_the_vocabulary(two_inertia_job):
+    from tests.deliverables.test_vocabulary import _check_columns
+
+    out, doc = two_inertia_job
+    problems = []
+    for name in ("torsional_axial_campbell.csv", "torsional_axial_resonances.csv"):
+        problems += _check_columns(out / name, name)
+    assert not problems, problems
+    names = set(doc["torsional_axial"]) - {"frame", "curve_labels", "groups", "coordinates",
+                                            "n_modes_reported", "engine_orders",
+                                            "fixed_frequencies_hz", "coriolis",
+                                            "centrifugal_stiffening", "any_unstable",
+                                            "resonances", "critical_speeds", "verification"}
+    from bladeshaft.units import quantity
+
+    for name in names:  # the per-point lists: names of the vocabulary, listed for the file
+        assert "results.json" in quantity(name).files, name

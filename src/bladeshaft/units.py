@@ -130,6 +130,8 @@ class Quantity:
 _CAMPBELL = ("results.json", "campbell.nc", "campbell.csv", "study.nc")
 _RESPONSE = ("response.json", "response.nc")
 _CROSSINGS = ("response.json", "response.nc", "crossings.csv")
+_TA_CURVES = "torsional_axial_campbell.csv"  # the torsional/axial family (motion not lateral)
+_TA_CROSSINGS = "torsional_axial_resonances.csv"
 
 
 def _q(names, units, long_name, *files) -> Quantity:
@@ -142,39 +144,46 @@ def _q(names, units, long_name, *files) -> Quantity:
 QUANTITIES: tuple[Quantity, ...] = (
     # -- the Campbell sweep and its modes ---------------------------------------------------
     _q("speed_rad_s", "rad/s", "spin speed", _CAMPBELL, "resonances.csv", _CROSSINGS,
-       "mode_shapes/"),
+       "mode_shapes/", _TA_CURVES, _TA_CROSSINGS),
     _q("speed_rpm", "rpm", "spin speed in revolutions per minute", "results.json",
-       "campbell.nc", "campbell.csv", "resonances.csv", _CROSSINGS),
+       "campbell.nc", "campbell.csv", "resonances.csv", _CROSSINGS, _TA_CURVES,
+       _TA_CROSSINGS),
     _q("mode", "1", "tracked curve, 1-based (column mode - 1 of the sweep's arrays)",
-       _CAMPBELL, "resonances.csv", _CROSSINGS, "mode_shapes/"),
+       _CAMPBELL, "resonances.csv", _CROSSINGS, "mode_shapes/", _TA_CURVES, _TA_CROSSINGS),
     _q("curve", "1", "tracked curve (the mode) of each entry of a per-speed list in "
        "ascending frequency order", "results.json"),
     _q("frequency_hz", "Hz", "frequency: a mode's damped natural frequency Im(lambda) / 2 pi; "
        "in the response files the excitation's frequency", _CAMPBELL, "resonances.csv",
-       _CROSSINGS, "mode_shapes/"),
+       _CROSSINGS, "mode_shapes/", _TA_CURVES, _TA_CROSSINGS),
     _q("growth_rate_1_s", "1/s", "growth rate Re(lambda), > 0 grows", _CAMPBELL,
-       "mode_shapes/"),
+       "mode_shapes/", _TA_CURVES),
     _q("growth_rate_tolerance_1_s", "1/s", "error bound of the growth rate (unstable: the "
-       "growth rate exceeds it)", _CAMPBELL),
+       "growth rate exceeds it)", _CAMPBELL, _TA_CURVES),
     _q("log_decrement", "1", "logarithmic decrement -2 pi Re(lambda) / Im(lambda) (ROSS's); "
-       "NaN (null) where the mode does not oscillate", _CAMPBELL),
+       "NaN (null) where the mode does not oscillate", _CAMPBELL, _TA_CURVES),
     _q("damping_ratio", "1", "damping ratio -Re(lambda) / |lambda|; NaN (null) where the mode "
-       "does not oscillate", _CAMPBELL),
+       "does not oscillate", _CAMPBELL, _TA_CURVES),
     _q("forward_fraction", "1", "kinetic-energy share of forward whirl", _CAMPBELL,
        "mode_shapes/"),
     _q("whirl", "", "forward or backward (forward_fraction >= 0.5); for an orbit also "
        "linear", _CAMPBELL, "resonances.csv", _CROSSINGS, "mode_shapes/"),
-    _q("unstable", "", "grows by more than the solve's error bound", _CAMPBELL),
+    _q("unstable", "", "grows by more than the solve's error bound", _CAMPBELL, _TA_CURVES),
     _q("shaft_share", "1", "kinetic-energy share of the shaft coordinates",
        "results.json", "campbell.nc", "campbell.csv"),
     _q("label", "", "what the mode is, e.g. disk 2 FW (bladeshaft.character)",
-       "results.json", "campbell.nc", "campbell.csv", "resonances.csv", "mode_shapes/"),
+       "results.json", "campbell.nc", "campbell.csv", "resonances.csv", "mode_shapes/",
+       _TA_CURVES, _TA_CROSSINGS),
+    _q(("axial_share", "torsion_share", "blade_share"), "1", "torsional/axial family: "
+       "kinetic-energy share of the shaft's axial w, its twist theta_z and the flexible "
+       "disks' ND = 0 modes", "results.json", _TA_CURVES),
+    _q("line", "", "the excitation line of a torsional/axial crossing: 2x (an engine order) "
+       "or 100 Hz (a fixed frequency)", "results.json", _TA_CROSSINGS),
     _q("stiffness_scale", "1", "factor on the shaft stiffness (on EI for a cantilever) of a "
        "stiffness sweep", "results.json"),
     _q("order", "1", "engine order k of a crossing (the line k Omega), or of a harmonic "
-       "excitation", "results.json", "resonances.csv", _CROSSINGS),
+       "excitation", "results.json", "resonances.csv", _CROSSINGS, _TA_CROSSINGS),
     _q("in_operating_range", "", "the crossing lies in the operating range",
-       "results.json", "resonances.csv"),
+       "results.json", "resonances.csv", _TA_CROSSINGS),
     _q("operating_range_rad_s", "rad/s", "the operating speed range (low, high)",
        "results.json"),
     _q("frame", "", "fixed (coordinates in space) or rotating (with the disk)", "results.json",
@@ -221,7 +230,8 @@ QUANTITIES: tuple[Quantity, ...] = (
     _q("max_stress_pa", "Pa", "largest von Mises stress amplitude bound (FE disks)",
        _RESPONSE),
     _q("excitation", "", "name of the excitation", _RESPONSE, "crossings.csv"),
-    _q("fixed_frequency_hz", "Hz", "frequency of an excitation fixed in frequency", _RESPONSE),
+    _q("fixed_frequency_hz", "Hz", "frequency of an excitation fixed in frequency", _RESPONSE,
+       "results.json", _TA_CROSSINGS),
     _q("unit", "", "unit of an excitation's scale (kg m, N, N m)", _CROSSINGS),
     _q("crossing", "1", "row of the crossing table", "response.nc"),
     _q("disk", "1", "flexible disk, by its index among the rotor's disks", _CROSSINGS),

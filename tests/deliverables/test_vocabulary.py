@@ -219,7 +219,8 @@ def test_every_name_is_listed_once():
     assert len(names) == len(set(names))
     known = {"results.json", "campbell.nc", "campbell.csv", "resonances.csv",
              "response.json", "response.nc", "crossings.csv", "study.nc", "cases.csv",
-             "mode_shapes/"}
+             "mode_shapes/", "torsional_axial_campbell.csv",
+             "torsional_axial_resonances.csv"}
     assert all(q.files and set(q.files) <= known for q in QUANTITIES)
     with pytest.raises(KeyError, match="not an output quantity"):
         quantity("frequency")
