@@ -19,6 +19,12 @@
     interference_step    InterferenceDiagram   every nodal diameter (ZZENF), and margins
     response_step        ResponseResult        forced response to each excitation, orbits,
                                                the crossing table, frequency responses
+    torsional_axial_step TorsionalAxialResult  ``[analysis] motion`` not lateral: the
+                                               torsional/axial sweep, its resonances with
+                                               engine orders and fixed frequencies, its
+                                               critical speeds (with ``"torsional_axial"``
+                                               it is the only step: the lateral ones do
+                                               not apply)
 
 A model of several shafts (``[[shaft]]`` tables, a :class:`CoupledRotor`) runs
 :func:`_run_coupled` instead: the Campbell sweep, every shaft's resonances and critical
@@ -93,7 +99,8 @@ from .sweep import (
 )
 
 __all__ = ["AnalysisResult", "ResponseResult", "StiffnessCase", "StripConvergence",
-           "UncoupledSweeps", "analyze", "run", "STAGES"]
+           "TorsionalAxialResult", "UncoupledSweeps", "analyze", "run", "STAGES",
+           "torsional_axial_step"]
 
 Log = Callable[[str], None]
 Progress = Callable[[str, int, int], None]
@@ -1353,7 +1360,11 @@ def analyze(model, out_dir: str | Path, *, overwrite: bool = False, plots: bool 
     ``stiffness_<speed>rad_s_b<n>[_no_coriolis].png``, ``convergence_modes.png``,
     ``convergence_strips.png`` and ``interference_<speed>rad_s.png``; with a
     ``[mode_shapes]`` table the folder ``mode_shapes/`` (VTU and PVD files for
-    ParaView). The folder is written whole or not at all
+    ParaView). With ``[analysis] motion`` not lateral also
+    ``torsional_axial_campbell.csv``, ``torsional_axial_resonances.csv``,
+    ``torsional_axial_campbell.png`` and (``"all"``) ``campbell_all.png``; with
+    ``"torsional_axial"`` only those, ``results.json`` and ``report.html``.
+    The folder is written whole or not at all
     (:class:`bladeshaft.outputs.folder.OutputFolder`): checked before any work, locked against
     a concurrent run, built beside the target and renamed into place at the end;
     ``results.json`` records ``status = "complete"`` and the run's provenance.
