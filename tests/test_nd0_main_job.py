@@ -278,3 +278,24 @@ def test_the_family_files_use_the_vocabulary(two_inertia_job):
 
     for name in names:  # the per-point lists: names of the vocabulary, listed for the file
         assert "results.json" in quantity(name).files, name
+
+
+def test_an_unverified_point_is_no_result(tmp_path):
+    from dataclasses import replace
+
+    from bladeshaft.analysis import TorsionalAxialResult, _verified_family
+    from bladeshaft.outputs.results import torsional_axial_dict, unverified_sweeps
+
+    result = run(load(two_inertias(), tmp_path))
+    sweep = result.torsional_axial.sweep
+    residual = np.array(sweep.residual)
+    residual[3, 2] = 1.0  # as if that eigenpair had failed its check
+    bad = _verified_family(replace(sweep, residual=residual))
+    assert np.isnan(bad.frequency_hz[3, 2]) and np.isfinite(bad.frequency_hz[3, 3])
+    family = TorsionalAxialResult(bad, None, (1,), (), (), ())
+    broken = replace(result, torsional_axial=family)
+    (line,) = unverified_sweeps(broken)
+    assert line.startswith("torsional/axial campbell: modes 3 at 150 rad/s")
+    doc = torsional_axial_dict(broken)
+    assert doc["verification"]["failed"] == [{"speed_rad_s": 150.0, "mode": 3}]
+    assert None in doc["frequency_hz"][3] and doc["verification"]["verified"] is False

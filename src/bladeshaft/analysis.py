@@ -1014,6 +1014,22 @@ class TorsionalAxialResult:
         return float(z) + 0.0, float(d) + 0.0
 
 
+def _verified_family(sweep):
+    """A torsional/axial sweep without the numbers of its unverified points (NaN there).
+
+    As :func:`verified_only` for the lateral sweeps: a point whose backward error exceeds
+    :data:`bladeshaft.solve.band.BACKWARD_ERROR_BOUND` is no result, so no figure, crossing
+    or file shows it (``results.json`` names it); its residual is kept.
+    """
+    from .solve.band import BACKWARD_ERROR_BOUND
+
+    ok = ~(sweep.residual > BACKWARD_ERROR_BOUND)
+    if ok.all():
+        return sweep
+    return replace(sweep, frequency_hz=np.where(ok, sweep.frequency_hz, np.nan),
+                   growth_rate_1_s=np.where(ok, sweep.growth_rate_1_s, np.nan))
+
+
 def torsional_axial_step(spec, *, progress: StepProgress | None = None
                          ) -> TorsionalAxialResult | None:
     """The torsional/axial Campbell sweep, its resonances and critical speeds.
@@ -1032,8 +1048,9 @@ def torsional_axial_step(spec, *, progress: StepProgress | None = None
     if getattr(an, "motion", "lateral") == "lateral":
         return None
     tick = _counted(progress, 1)  # one dense solve per speed, in one batch: one unit
-    sweep = torsional_axial_campbell(spec.rotor, an.speeds_rad_s, coriolis=an.coriolis,
-                                     stiffening=an.centrifugal_stiffening)
+    sweep = _verified_family(torsional_axial_campbell(
+        spec.rotor, an.speeds_rad_s, coriolis=an.coriolis,
+        stiffening=an.centrifugal_stiffening))
     tick()
     reported = sweep.lowest(an.n_modes)
     fixed = tuple(getattr(an, "fixed_frequencies_hz", ()))
