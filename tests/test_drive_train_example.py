@@ -90,7 +90,7 @@ def test_curves_are_the_core_sweep_of_the_rotor_built_by_hand(job):
     sweep = torsional_axial_campbell(rotor, speeds)
     written = np.array(doc["torsional_axial"]["frequency_hz"], dtype=float)
     mine = np.sort(sweep.frequency_hz, axis=1)
-    np.testing.assert_allclose(written[:, 1:], mine[:, 1:], rtol=1e-9)
+    np.testing.assert_allclose(written[:, 1:], mine[:, 1:], rtol=1e-11)
     assert abs(written[0, 0]) < 1e-6  # the free twist of the train (no torsional restraint)
 
 
@@ -158,14 +158,14 @@ def test_rigid_fan_variant_against_a_train_assembled_here(tmp_path):
     lam = _numpy_train(fan.total_mass_kg, fan.polar_inertia_kg_m2)
     written = np.array(family["frequency_hz"], dtype=float)
     for row in written:  # every speed: rigid disks' curves do not depend on it
-        np.testing.assert_allclose(row[1:], lam.imag / (2 * np.pi), rtol=1e-9)
+        np.testing.assert_allclose(row[1:], lam.imag / (2 * np.pi), rtol=1e-12)
     speeds = np.array(family["speed_rad_s"])
     below = lam.imag[lam.imag < speeds[-1]]
     criticals = [c["speed_rad_s"] for c in family["critical_speeds"]]
-    np.testing.assert_allclose(criticals, below, rtol=1e-9)
+    np.testing.assert_allclose(criticals, below, rtol=1e-12)
     zeta = -lam.real / np.abs(lam)
     np.testing.assert_allclose([c["damping_ratio"] for c in family["critical_speeds"]],
-                               zeta[:below.size], rtol=1e-6)
+                               zeta[:below.size], rtol=1e-10)
 
 
 def test_blade_flexibility_lowers_the_train_mode_and_the_120_hz_crossing(job, tmp_path):
@@ -197,5 +197,5 @@ def test_blade_flexibility_lowers_the_train_mode_and_the_120_hz_crossing(job, tm
     assert blade["label"] == "fan ND0"
     model = load_model(EXAMPLE / "model.toml")
     modes = torsional_axial_modes(assemble_torsional_axial(model.rotor, blade["speed_rad_s"]))
-    assert np.min(np.abs(modes.frequencies_hz - 120.0)) < 1e-3 * 120.0
+    assert np.min(np.abs(modes.frequencies_hz - 120.0)) < 1e-4 * 120.0
     assert not [r for r in family["resonances"] if r["line"] == "100 Hz"]

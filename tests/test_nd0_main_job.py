@@ -80,7 +80,7 @@ def test_two_inertia_resonances_are_the_closed_form(two_inertia_job):
     found = sorted((r["speed_rad_s"], r["line"], r["order"]) for r in family["resonances"])
     assert [(line, k) for _, line, k in found] == [(line, k) for _, line, k in expected]
     np.testing.assert_allclose([s for s, _, _ in found], [s for s, _, _ in expected],
-                               rtol=1e-9)
+                               rtol=1e-12)
     for r in family["resonances"]:
         assert r["fixed_frequency_hz"] is None  # constant curves at 165, 922 Hz: no 100 Hz
         np.testing.assert_allclose(r["frequency_hz"], r["order"] * r["speed_rad_s"] / (2 * np.pi),
@@ -88,10 +88,10 @@ def test_two_inertia_resonances_are_the_closed_form(two_inertia_job):
         np.testing.assert_allclose(r["speed_rpm"], r["speed_rad_s"] * 30 / np.pi, rtol=1e-12)
     # the torsional critical speed: the 1x crossing, with the coupling's damping
     (c,) = family["critical_speeds"]
-    np.testing.assert_allclose(c["speed_rad_s"], twist, rtol=1e-9)
-    np.testing.assert_allclose(c["damping_ratio"], zeta, rtol=1e-7)
+    np.testing.assert_allclose(c["speed_rad_s"], twist, rtol=1e-12)
+    np.testing.assert_allclose(c["damping_ratio"], zeta, rtol=1e-12)
     np.testing.assert_allclose(c["log_decrement"], 2 * np.pi * zeta / np.sqrt(1 - zeta**2),
-                               rtol=1e-7)
+                               rtol=1e-12)
     assert c["label"] == "shaft torsion"
     assert family["any_unstable"] is False
     assert not any(any(row) for row in family["unstable"])
@@ -179,7 +179,8 @@ def test_a_fixed_frequency_crossing_is_where_a_direct_solve_puts_it(tmp_path):
     assert fixed and all(r.line == "12 Hz" and r.frequency_hz == 12.0 for r in fixed)
     for r in fixed:  # the stiffened curve, solved afresh at the interpolated speed
         modes = torsional_axial_modes(assemble_torsional_axial(model.rotor, r.speed_rad_s))
-        assert np.min(np.abs(modes.frequencies_hz - 12.0)) < 2e-3 * 12.0
+        # linear interpolation over 5 rad/s steps: second order in the step
+        assert np.min(np.abs(modes.frequencies_hz - 12.0)) < 1e-4 * 12.0
         assert "fan ND0" in r.label
     lines = model_summary_lines(model, estimate=False)
     assert any("fixed frequencies 12 Hz" in line for line in lines)

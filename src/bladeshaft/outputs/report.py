@@ -600,12 +600,17 @@ def _torsional_axial_section(result: AnalysisResult) -> str:
     an = result.spec.analysis
     operating = an.operating_range_rad_s
     sweep = family.reported
-    curves = [(f"T{j + 1}", name, _frequency(sweep.frequency_hz[0, j]),
-               _frequency(sweep.frequency_hz[-1, j]),
-               _fixed(float(np.nanmin(sweep.damping_ratio[:, j], initial=np.inf))
-                      if np.isfinite(sweep.damping_ratio[:, j]).any() else None, 4),
-               "yes" if sweep.unstable[:, j].any() else "no")
-              for j, name in enumerate(sweep.curve_labels)]
+    curves = []
+    for j, name in enumerate(sweep.curve_labels):
+        zeta = sweep.damping_ratio[:, j]
+        smallest = float(np.nanmin(zeta)) if np.isfinite(zeta).any() else None
+        unstable = bool(sweep.unstable[:, j].any())
+        if smallest is not None and not unstable:
+            # a negative ratio within the growth rate's error bound is round-off
+            smallest = max(smallest, 0.0)
+        curves.append((f"T{j + 1}", name, _frequency(sweep.frequency_hz[0, j]),
+                       _frequency(sweep.frequency_hz[-1, j]), _fixed(smallest, 4),
+                       "yes" if unstable else "no"))
     criticals = []
     for c in family.critical_speeds:
         zeta, logdec = family.at_crossing(c)
