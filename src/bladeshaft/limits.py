@@ -14,7 +14,7 @@ from .errors import ModelError
 from .units import RAD_S_PER_RPM
 
 __all__ = ["MAX_ARRAY_FILE_BYTES", "MAX_SWEEP_POINTS", "MAX_STUDY_CASES", "MAX_ENGINE_ORDER",
-           "MAX_ENGINE_ORDERS",
+           "MAX_ENGINE_ORDERS", "MAX_FIXED_FREQUENCIES",
            "MAX_FE_SECTOR_DOFS", "WARN_FE_SECTOR_DOFS", "MAX_SWEEP_SECONDS",
            "WARN_SWEEP_SECONDS", "MAX_SPEED_RAD_S", "sweep_seconds", "check_sweep",
            "band_sweep_seconds", "check_speeds"]
@@ -36,6 +36,10 @@ MAX_ENGINE_ORDER = 1_000
 
 MAX_ENGINE_ORDERS = 1_000
 """Most engine orders of one analysis."""
+
+MAX_FIXED_FREQUENCIES = 1_000
+"""Most fixed-frequency excitation lines of one analysis (``[analysis]
+fixed_frequencies_hz``: a grid's harmonics, a gear mesh, ...)."""
 
 MAX_FE_SECTOR_DOFS = 100_000
 """Most degrees of freedom of the built-in FE sector model, counted on its mesh before the
