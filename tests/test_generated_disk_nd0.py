@@ -33,12 +33,14 @@ FE_DISK = {"station": 1, "name": "fan", "generator": "fe", "n_blades": 3, "n_mod
 
 
 def doc_of(disk=None, motion="torsional_axial"):
+    # the thrust and torsional restraints only where the motion solves them (the lateral
+    # motion refuses those keys)
+    axial = {} if motion == "lateral" else {"kzz": 3.0e5, "torsional_stiffness_n_m_rad": 40.0}
     return {"shaft": {"kind": "beam", "positions_m": [0.0, 0.5], "outer_diameter_m": 0.02,
                       "inner_diameter_m": 0.0, "youngs_modulus_pa": 2.0e9,
                       "shear_modulus_pa": 0.8e9, "density_kg_m3": 0.0},
             "bearing": [{"station": 0, "clamped": True},
-                        {"station": 1, "kxx": 1e6, "kyy": 1e6, "kzz": 3.0e5,
-                         "torsional_stiffness_n_m_rad": 40.0}],
+                        {"station": 1, "kxx": 1e6, "kyy": 1e6, **axial}],
             "disk": [copy.deepcopy(FE_DISK if disk is None else disk)],
             "analysis": {"speeds_rad_s": [0.0, 300.0], "motion": motion}}
 

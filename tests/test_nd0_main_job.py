@@ -36,13 +36,18 @@ SPEEDS = list(np.linspace(0.0, 2000.0, 41))
 
 
 def two_inertias(motion="torsional_axial", **analysis):
-    return {"shaft": beam(),
+    # the coupling only where the motion solves it (the lateral motion refuses it)
+    coupling = [] if motion == "lateral" else [
+        {"station_a": 0, "station_b": 1, "stiffness_n_m_rad": KC, "damping_n_m_s_rad": CC,
+         "name": "gearbox"}]
+    doc = {"shaft": beam(),
             "analysis": {"speeds_rad_s": SPEEDS, "motion": motion, "engine_orders": 3,
                          **analysis},
             "disk": [{"station": 0, "mass": M1, "polar_inertia": J1, "diametral_inertia": 0.4},
-                     {"station": 1, "mass": M2, "polar_inertia": J2, "diametral_inertia": 0.9}],
-            "torsional_coupling": [{"station_a": 0, "station_b": 1, "stiffness_n_m_rad": KC,
-                                    "damping_n_m_s_rad": CC, "name": "gearbox"}]}
+                     {"station": 1, "mass": M2, "polar_inertia": J2, "diametral_inertia": 0.9}]}
+    if coupling:
+        doc["torsional_coupling"] = coupling
+    return doc
 
 
 def closed_form():
