@@ -61,6 +61,7 @@ _PUBLIC = {
     "Unbalance": "response", "crossing_peaks": "response", "forced_response": "response",
     "frequency_response": "response", "harmonic_response": "response",
     "unbalance_response": "response",
+    "TorsionalAxialLoad": "response", "torsional_axial_response": "response",  # issue 18
     "BeamShaft": "shaft", "Bearing": "shaft", "MatrixShaft": "shaft",
     "RayleighDamping": "shaft", "RigidDisk": "shaft", "RotorRayleighDamping": "shaft",
     "load_shaft_npz": "shaft",
@@ -102,11 +103,13 @@ if TYPE_CHECKING:  # the same names, for type checkers and editors
         Excitation,
         ForcedResponse,
         HarmonicLoad,
+        TorsionalAxialLoad,  # axial/torsional forced response (issue 18)
         Unbalance,
         crossing_peaks,
         forced_response,
         frequency_response,
         harmonic_response,
+        torsional_axial_response,
         unbalance_response,
     )
     from .response.spools import spool_harmonic_response, spool_unbalance_response
@@ -173,6 +176,8 @@ __all__ = [
     "save_disk_npz",
     "stiffness_sweep",
     "unbalance_response",
+    "TorsionalAxialLoad",  # axial/torsional forced response (issue 18)
+    "torsional_axial_response",
     # several spools (issue 17)
     "CoupledRotor",
     "IntershaftBearing",

@@ -50,6 +50,11 @@ frame (a fixed deflection, largest on the blade at the right angle). For a disk 
 :class:`ModalStress` the same bound is taken of the von Mises stress (its quadratic form
 replaces ``|.|^2``): the largest stress amplitude, without the static centrifugal stress.
 
+**Axial force and torque** (:mod:`bladeshaft.response.torsional_axial`): harmonic loads
+on the stations' ``w`` and ``theta_z`` (:class:`TorsionalAxialLoad`), solved on the
+axial/torsional system with its flexible disks' ND = 0 modes
+(:func:`torsional_axial_response`).
+
 All SI: m, rad, N, N m, kg m, Pa, rad/s, Hz.
 """
 
@@ -67,9 +72,19 @@ from .steady_state import (
     orbit_axes,
     unbalance_response,
 )
+from .torsional_axial import (
+    TORSIONAL_AXIAL_LOAD_DIRECTIONS,
+    NodalDiameterZeroBlades,
+    TorsionalAxialLoad,
+    TorsionalAxialResponse,
+    torsional_axial_response,
+)
 
 __all__ = ["LOAD_DIRECTIONS", "RESPONSE_DOFS", "Unbalance", "HarmonicLoad", "Excitation",
            "ModalStress", "BladeResponse", "ForcedResponse", "FrequencyResponse", "DiskPeak",
            "CrossingPeak", "forced_response", "unbalance_response", "harmonic_response",
            "frequency_response", "crossing_peaks", "orbit_axes", "ellipse_peak",
-           "von_mises_components"]
+           "von_mises_components",
+           # axial/torsional loads and the ND = 0 blades (issue 18; torsional_axial.py)
+           "TORSIONAL_AXIAL_LOAD_DIRECTIONS", "TorsionalAxialLoad", "TorsionalAxialResponse",
+           "NodalDiameterZeroBlades", "torsional_axial_response"]
