@@ -329,6 +329,10 @@ class AnalysisResult:
     spool_harmonic_responses: tuple = ()
     """Several shafts: one :class:`~bladeshaft.response.spools.SpoolHarmonicResponse` per
     shaft and order (or fixed frequency) of its ``[[harmonic_load]]`` tables."""
+    torsional_axial_responses: tuple = ()
+    """``analysis.motion`` not lateral: one :class:`~bladeshaft.response.
+    TorsionalAxialResponse` per order (or fixed frequency) of the ``[[harmonic_load]]``
+    tables of direction ``"axial"`` / ``"torsion"`` (:func:`torsional_axial_response_step`)."""
     spool_frf: object | None = None
     """Several shafts: the ``[frf]`` receptances
     (:class:`~bladeshaft.response.spools.SpoolFrequencyResponse`), or ``None``."""
@@ -924,7 +928,29 @@ def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> An
         margins=margins,
         response=step("forced response", None, response_step, spec, reported, found,
                       criticals),
+        torsional_axial_responses=step("torsional/axial response", None,
+                                       torsional_axial_response_step, spec),
     )
+
+
+def torsional_axial_response_step(spec) -> tuple:
+    """The steady state under the axial forces and torques of the model file (issue 18).
+
+    One :class:`~bladeshaft.response.TorsionalAxialResponse` per order (or fixed
+    frequency) of the ``[[harmonic_load]]`` tables of direction ``"axial"`` / ``"torsion"``
+    (:attr:`~bladeshaft.inputs.ModelFile.torsional_axial_loads`), over their speeds, with
+    the analysis's ``coriolis`` and ``centrifugal_stiffening``; ``()`` without such loads
+    (always with ``analysis.motion = "lateral"``, which refuses them).
+    """
+    from .response import torsional_axial_response
+
+    loads = getattr(spec, "torsional_axial_loads", ())
+    if not loads or getattr(spec.analysis, "motion", "lateral") == "lateral":
+        return ()
+    return tuple(torsional_axial_response(
+        spec.rotor, group, spec.torsional_axial_speeds_rad_s,
+        coriolis=spec.analysis.coriolis, stiffening=spec.analysis.centrifugal_stiffening)
+        for group in loads)
 
 
 def refuse_torsional_axial(spec) -> None:

@@ -31,6 +31,7 @@ from ..errors import ModelError
 from ..limits import MAX_ENGINE_ORDER, MAX_ENGINE_ORDERS, MAX_SWEEP_POINTS
 from ..model import SHAFT_KINDS, BladedDisk, MountedDisk, Rotor, Shaft
 from ..response import RESPONSE_DOFS, Excitation, HarmonicLoad, Unbalance
+from ..response.torsional_axial import TORSIONAL_AXIAL_LOAD_DIRECTIONS, TorsionalAxialLoad
 from ..shaft import (
     ALL_COEFFICIENTS,
     AXIAL_TORSIONAL_COEFFICIENTS,
@@ -396,6 +397,12 @@ class ModelFile:
     disk_fe_params: tuple[object | None, ...] = ()
     spool_response: SpoolResponseSpec | None = None  # several shafts' [[unbalance]]
     spool_frf: SpoolFrfSpec | None = None  # several shafts' [frf]
+    torsional_axial_loads: tuple[tuple[TorsionalAxialLoad, ...], ...] = ()
+    """``[[harmonic_load]]`` tables of direction ``"axial"`` / ``"torsion"`` (``analysis.
+    motion`` not lateral), grouped by order or fixed frequency like the lateral ones; the
+    lateral ``excitations`` never hold them (:func:`_torsional_axial_loads`)."""
+    torsional_axial_speeds_rad_s: np.ndarray | None = None
+    """Their response's speeds: ``[response] speeds_*``, else ``analysis.speeds_*``."""
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -1191,6 +1198,65 @@ def _harmonic_loads(tables, rotor: Rotor, numbers=None) -> tuple[Excitation, ...
                  in groups.items())
 
 
+def _is_torsional_axial(table) -> bool:
+    """A ``[[harmonic_load]]`` of direction ``"axial"`` or ``"torsion"`` (issue 18)."""
+    return isinstance(table, dict) and table.get("direction") in TORSIONAL_AXIAL_LOAD_DIRECTIONS
+
+
+def _torsional_axial_loads(tables, rotor: Rotor, analysis: Analysis
+                           ) -> tuple[tuple[TorsionalAxialLoad, ...], ...]:
+    """``[[harmonic_load]]`` tables of direction ``"axial"`` (``force_n``) or ``"torsion"``.
+
+    An axial force along ``+Z`` on the station's ``w`` or a torque about ``+Z`` on its
+    ``theta_z`` (:class:`~bladeshaft.response.TorsionalAxialLoad`), grouped by order or
+    fixed frequency: the loads of one line act together. They need ``analysis.motion``
+    not lateral (the lateral model has no ``w``, ``theta_z``). ``tables``: every
+    ``[[harmonic_load]]`` table, numbered as in the file.
+    """
+    groups: dict[tuple[str, float], list[TorsionalAxialLoad]] = {}
+    for i, table in enumerate(tables):
+        if not _is_torsional_axial(table):
+            continue
+        label = f"[[harmonic_load]] #{i + 1}"
+        _check_keys(table, "harmonic_load")
+        direction = table["direction"]
+        if analysis.motion == "lateral":
+            raise ModelError(f"{label}: direction = {direction!r} loads the axial/torsional "
+                             "coordinates, which analysis.motion = 'lateral' (the default) "
+                             "does not model; set analysis.motion = 'torsional_axial' or "
+                             "'all'")
+        used, other = (("force_n", "moment_n_m") if direction == "axial"
+                       else ("moment_n_m", "force_n"))
+        if other in table:
+            raise ModelError(f"{label}: direction = {direction!r} takes {used} "
+                             f"({'an axial force, N' if direction == 'axial' else 'a torque, N m'}"
+                             f"), not {other}")
+        station = _excitation_station(table, label, rotor)
+        try:
+            if station in rotor.clamped_stations:
+                raise ModelError(f"station {station} is clamped; a load there is carried by "
+                                 "the clamp and moves nothing")
+            amplitude = as_float(_required(table, used, label), name=f"{label}.{used}")
+            if amplitude == 0.0:
+                raise ModelError(f"{used} is 0: a load of zero excites nothing; give it "
+                                 "nonzero or remove the table")
+            line = {k: table[k] for k in ("order", "frequency_hz") if k in table}
+            load = TorsionalAxialLoad(
+                station, axial_force_n=amplitude if direction == "axial" else 0.0,
+                torque_n_m=amplitude if direction == "torsion" else 0.0,
+                phase_rad=as_float(table.get("phase_rad", 0.0), name=f"{label}.phase_rad"),
+                **line)
+        except ModelError as exc:
+            # the core's field names, as the file's keys
+            message = str(exc).replace("torsional_axial_load: ", "").replace(
+                "torsional_axial_load.", "")
+            raise ModelError(f"{label}: {message}") from None
+        key = (("order", load.order) if load.order is not None
+               else ("frequency_hz", load.frequency_hz))
+        groups.setdefault(key, []).append(load)
+    return tuple(tuple(loads) for loads in groups.values())
+
+
 def _station_list(value, name: str, rotor: Rotor) -> tuple[int, ...]:
     out = _int_list(value, name, minimum=0, maximum=rotor.n_stations - 1)
     if not out:
@@ -1255,7 +1321,15 @@ def _forced_response(doc: dict, rotor: Rotor, analysis: Analysis):
     """The excitations, ``[response]`` and ``[frf]`` of a model file (checked together)."""
     excitations = ()
     unbalances = _unbalances(doc["unbalance"], rotor, analysis) if "unbalance" in doc else ()
-    loads = _harmonic_loads(doc["harmonic_load"], rotor) if "harmonic_load" in doc else ()
+    loads = ()
+    if "harmonic_load" in doc:
+        tables = _array_of_tables(doc["harmonic_load"], "harmonic_load")
+        # the axial/torsional ones (issue 18) go to _torsional_axial_loads alone; the
+        # lateral ones keep their numbers in the file
+        numbers = [i + 1 for i, t in enumerate(tables) if not _is_torsional_axial(t)]
+        lateral = [t for t in tables if not _is_torsional_axial(t)]
+        loads = _harmonic_loads(lateral, rotor, numbers=numbers) if lateral else ()
+    torsional = _torsional_axial_response(doc, rotor, analysis)
     # typed by the parsers above; now against the rotor's own mass, size and stiffness (and
     # before the excitation is built, which refuses a zero one without the table's name)
     check_excitation_scales(rotor, unbalances, doc.get("harmonic_load", []))
@@ -1266,7 +1340,7 @@ def _forced_response(doc: dict, rotor: Rotor, analysis: Analysis):
     if wanted and (analysis.frame != "fixed" or not rotor.has_shaft_coordinates):
         raise ModelError("a forced response needs a flexible shaft (the hub of a rigid shaft "
                          "is clamped: a load there moves nothing)")
-    if "response" in doc and not excitations:
+    if "response" in doc and not excitations and not torsional[0]:
         raise ModelError("[response] needs an excitation: [[unbalance]] or [[harmonic_load]] "
                          "tables")
     response = None
@@ -1278,7 +1352,36 @@ def _forced_response(doc: dict, rotor: Rotor, analysis: Analysis):
                     raise ModelError(f"{e.name}: station {station} is clamped; a load there "
                                      "is carried by the clamp")
     frf = _frf(doc["frf"], rotor, response) if "frf" in doc else None
-    return excitations, response, frf
+    return excitations, response, frf, torsional
+
+
+def _torsional_axial_response(doc: dict, rotor: Rotor, analysis: Analysis):
+    """``(loads, speeds)`` of the axial/torsional ``[[harmonic_load]]`` tables, or ``((), None)``.
+
+    The speeds are ``[response]``'s (the forced response's speeds), else the analysis
+    speeds. Without a lateral excitation, ``[response]`` holds only its speeds: its other
+    keys describe the lateral response (stations' orbits, truncation, refinement).
+    """
+    tables = doc.get("harmonic_load", [])
+    tables = _array_of_tables(tables, "harmonic_load") if tables else []
+    loads = _torsional_axial_loads(tables, rotor, analysis)
+    if not loads:
+        return (), None
+    table = doc.get("response", {})
+    lateral = "unbalance" in doc or any(not _is_torsional_axial(t) for t in tables)
+    if not lateral and isinstance(table, dict):
+        extra = sorted(set(table) - {"speeds_rad_s", "speeds_rpm"})
+        if extra:
+            raise ModelError(f"response.{extra[0]} describes the lateral forced response, and "
+                             "this model has no lateral excitation ([[unbalance]], "
+                             "[[harmonic_load]] of direction x or y); the axial/torsional "
+                             "loads take only response.speeds_rad_s (or speeds_rpm)")
+    speeds = _speeds(table, "response", required=False) if isinstance(table, dict) else None
+    if speeds is None:
+        speeds = analysis.speeds_rad_s
+    if np.any(speeds < 0):
+        raise ModelError("response.speeds_rad_s must be >= 0")
+    return loads, np.array(speeds, dtype=float)
 
 
 def _check_tables_cover(rotor, speeds: np.ndarray, name: str) -> None:
@@ -1810,7 +1913,7 @@ def model_from_mapping(doc: dict, *, path: str | Path,
         raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
                          f"{analysis.n_modes}")
     _check_tables_cover(rotor, analysis.speeds_rad_s, "analysis.speeds_rad_s")
-    excitations, response, frf = _forced_response(doc, rotor, analysis)
+    excitations, response, frf, torsional = _forced_response(doc, rotor, analysis)
     if response is not None:
         _check_tables_cover(rotor, response.speeds_rad_s, "response.speeds_rad_s")
         _check_tables_cover(rotor, np.array(response.orbit_speeds_rad_s),
@@ -1833,4 +1936,6 @@ def model_from_mapping(doc: dict, *, path: str | Path,
         response=response,
         frf=frf,
         disk_fe_params=disk_params,
+        torsional_axial_loads=torsional[0],
+        torsional_axial_speeds_rad_s=torsional[1],
     )

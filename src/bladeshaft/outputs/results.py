@@ -29,7 +29,9 @@ curve across speeds form one continuous mode), ``label`` [K][n] (what the mode i
 ``stiffness_sweeps``), ``resonances`` (engine-order crossings, with the ``label``),
 ``uncoupled`` and ``stiffness_sweeps`` (the same layout, over speed or stiffness scale),
 ``convergence``, ``interference`` (with the engine-order ``margins``),
-``operating_range_rad_s`` (and ``in_operating_range`` on each resonance), ``status``
+``operating_range_rad_s`` (and ``in_operating_range`` on each resonance),
+``torsional_axial_response`` (the axial forces and torques of ``analysis.motion`` not
+lateral: :mod:`bladeshaft.outputs.torsional_axial_response`), ``status``
 (``"complete"``, or ``"unverified"`` with ``unverified`` naming the sweeps, speeds and
 modes that failed their check), ``verification`` in every sweep (``max_backward_error``,
 ``backward_error_bound``, ``verified``, ``count_method`` (per point: how its number of
@@ -454,6 +456,14 @@ def results_document(result: AnalysisResult, *, command: str | None = None) -> d
             "max_relative_residual": float(finite.max()) if finite.size else None,
             "verified": bool(frf.verified.all())}
     failures = unverified_sweeps(result) + spool_response_failures(result)
+    if getattr(result, "torsional_axial_responses", ()):  # axial forces, torques (issue 18)
+        from .torsional_axial_response import (
+            torsional_axial_response_failures,
+            torsional_axial_response_summary,
+        )
+
+        out["torsional_axial_response"] = torsional_axial_response_summary(result)
+        failures += torsional_axial_response_failures(result)
     out["status"] = "complete" if not failures else "unverified"
     if failures:  # which sweeps, speeds and modes failed their check (no numbers there)
         out["unverified"] = failures
@@ -674,6 +684,10 @@ def write_analysis(out_dir: str | Path, result: AnalysisResult, *,
         write_spool_harmonic_table(out / "spool_harmonic_response.csv", result)
     if getattr(result, "spool_frf", None) is not None:
         write_spool_frf_table(out / "spool_frf.csv", result)
+    if getattr(result, "torsional_axial_responses", ()):
+        from .torsional_axial_response import write_torsional_axial_response_table
+
+        write_torsional_axial_response_table(out / "torsional_axial_response.csv", result)
     write_campbell_csv(out / "campbell.csv", result.campbell)
     provenance_attrs = {f"provenance_{k}": v for k, v in document["provenance"].items()}
     write_campbell_netcdf(out / "campbell.nc", result.campbell, attrs=provenance_attrs)

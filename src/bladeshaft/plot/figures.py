@@ -26,6 +26,7 @@ from .response import (
     orbit_diagram,
     polar_diagram,
     spool_response_diagram,
+    torsional_axial_response_diagram,
 )
 from .rotor import shaft_line_diagram
 
@@ -55,7 +56,13 @@ def figure_names(result: AnalysisResult) -> list[str]:
                   for s in result.interference.speeds_rad_s]
     if getattr(result, "spool_responses", ()):
         names.append("spool_response.png")
-    return names + response_figure_names(result)
+    return names + response_figure_names(result) + torsional_axial_response_names(result)
+
+
+def torsional_axial_response_names(result: AnalysisResult) -> list[str]:
+    """``torsional_axial_response_<line>.png`` per order / fixed frequency (issue 18)."""
+    return [f"torsional_axial_response_{_slug(r.line)}.png"
+            for r in getattr(result, "torsional_axial_responses", ())]
 
 
 def _spool_response_stations(result: AnalysisResult):
@@ -195,6 +202,10 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
             operating_range_rad_s=an.operating_range_rad_s)
     if result.response is not None:
         yield from response_figures(result)
+    for name, r in zip(torsional_axial_response_names(result),
+                       getattr(result, "torsional_axial_responses", ()), strict=True):
+        yield name, torsional_axial_response_diagram(
+            r, operating_range_rad_s=an.operating_range_rad_s)[0]
 
 
 def save_main_job_figures(result: AnalysisResult, out_dir, *,

@@ -30,7 +30,8 @@ if TYPE_CHECKING:
     from ..response import CrossingPeak, ForcedResponse, FrequencyResponse
 
 __all__ = ["bode_diagram", "polar_diagram", "orbit_diagram", "blade_amplitude_diagram",
-           "blade_stress_diagram", "crossing_diagram", "frf_diagram", "spool_response_diagram"]
+           "blade_stress_diagram", "crossing_diagram", "frf_diagram", "spool_response_diagram",
+           "torsional_axial_response_diagram"]
 
 MAX_SPOOL_CURVES = 12
 """Most curves of :func:`spool_response_diagram` (the first stations given)."""
@@ -421,3 +422,93 @@ def frf_diagram(frf: FrequencyResponse, *, ax=None, decades: float = 5.0,
                    ylabel=f"receptance [m/{frf.input_unit}]",
                    title=title or f"frequency response: unit {frf.input_coordinate} load at "
                    f"station {frf.input_station}", which="both")
+
+
+MAX_TORSIONAL_CURVES = 8
+"""Most stations per panel of :func:`torsional_axial_response_diagram`."""
+
+
+def _loaded_stations(response) -> list[int]:
+    """The loaded stations, those of the flexible disks, then the others that move.
+
+    At most :data:`MAX_TORSIONAL_CURVES` of them.
+    """
+    chosen = sorted({ld.station for ld in response.loads} | {b.station for b in response.blades})
+    moving = [int(s) for s in response.stations
+              if np.any(np.abs(response.twist_rad[:, s]) + np.abs(response.axial_m[:, s]) > 0)]
+    extra = [s for s in moving if s not in chosen]
+    return (chosen + extra)[:MAX_TORSIONAL_CURVES]
+
+
+def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s=None,
+                                     title: str | None = None):
+    """Axial/torsional forced response against spin speed, one panel per quantity (log).
+
+    The panels that have something to show: the twist amplitude ``|theta_z|`` [mrad] and
+    the axial amplitude ``|w|`` [µm] at the loaded stations and those of the flexible
+    disks (at most :data:`MAX_TORSIONAL_CURVES`), the shaft's largest span torque and each
+    torsional coupling's torque [N m], and each flexible disk's ND = 0 blade tip amplitude
+    [µm] (the peak of the elastic displacement relative to the hub frame).
+
+    Parameters
+    ----------
+    response : bladeshaft.response.TorsionalAxialResponse
+    ax : sequence of Axes, optional
+        One per panel drawn (a new figure when ``None``).
+    operating_range_rad_s : (float, float), optional
+        Shaded on every panel.
+
+    Returns
+    -------
+    numpy.ndarray of Axes
+        The panels, top first.
+    """
+    stations = _loaded_stations(response)
+    speed = response.speed_rad_s
+    panels = []
+    if np.any(response.twist_rad != 0):
+        panels.append(("twist |θz| [mrad]",
+                       [(f"station {s}", np.abs(response.twist_rad[:, s]) * 1e3)
+                        for s in stations]))
+    if np.any(response.axial_m != 0):
+        panels.append(("axial |w| [µm]", [(f"station {s}", np.abs(response.axial_m[:, s]) * _UM)
+                                           for s in stations]))
+    torques = []
+    if response.span_torque_n_m.shape[1] and np.any(response.span_torque_n_m != 0):
+        torques.append(("shaft, largest span", np.abs(response.span_torque_n_m).max(axis=1)))
+    for j, c in enumerate(response.coupling_torque_n_m.T):
+        torques.append((f"coupling {j}", np.abs(c)))
+    if torques:
+        panels.append(("torque amplitude [N m]", torques))
+    if response.blades:
+        panels.append(("ND 0 blade tip [µm]",
+                       [(f"{b.name}, station {b.station}", b.tip_amplitude_m * _UM)
+                        for b in response.blades]))
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(len(panels), 1, figsize=(10.5, 2.2 + 2.0 * len(panels)),
+                               sharex=True, squeeze=False)
+        ax = ax[:, 0]
+        fig.subplots_adjust(left=0.1, right=0.72, bottom=0.08, top=0.9, hspace=0.12)
+    ax = np.atleast_1d(ax)
+    ok = response.verified
+    for a, (ylabel, curves) in zip(ax, panels, strict=True):
+        entries = _range_entries(a, operating_range_rad_s)
+        for c, (label, values) in enumerate(curves):
+            colour, solid, _ = curve_style(c)
+            shown = np.where(ok, values, np.nan)  # a failed solve shows no number
+            a.plot(speed, _positive(shown), color=colour, ls=solid, lw=_CURVE_LW, label=label)
+        a.set_yscale("log")
+        a.set_xlim(speed[0], speed[-1])
+        _finish(a, entries + _labelled(a), xlabel="", ylabel=ylabel, title="", which="both")
+    ax[-1].set_xlabel("spin speed Ω [rad/s]")
+    _rpm_axis(ax[0])
+    loads = ", ".join(f"station {ld.station}: " + " and ".join(
+        p for p in (f"{ld.axial_force_n:g} N axial" if ld.axial_force_n else "",
+                    f"{ld.torque_n_m:g} N m torque" if ld.torque_n_m else "") if p)
+        for ld in response.loads)
+    line = (f"{response.order:g}x the speed" if response.order is not None
+            else f"fixed {response.fixed_frequency_hz:g} Hz")
+    ax[0].set_title(title or f"axial/torsional response, {line}: {loads}")
+    return ax
