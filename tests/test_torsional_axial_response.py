@@ -21,7 +21,11 @@ import pytest
 
 from bladeshaft.errors import ModelError, SolverError
 from bladeshaft.model import MountedDisk, Rotor
-from bladeshaft.response import TorsionalAxialLoad, torsional_axial_response
+from bladeshaft.response import (
+    TorsionalAxialLoad,
+    torsional_axial_peak_speeds,
+    torsional_axial_response,
+)
 from bladeshaft.shaft import BeamShaft, Bearing, RigidDisk, TorsionalCoupling
 from bladeshaft.torsional_axial import (
     assemble_torsional_axial,
@@ -172,6 +176,36 @@ def test_the_response_peaks_at_the_crossing_found_by_the_resonances(order):
     peak = speeds[np.argmax(np.abs(out.twist_rad[:, 1]))]
     # light damping puts the peak O(zeta^2) ~ 5e-7 off omega_d; the grid step is 5e-6
     np.testing.assert_allclose(peak, found[0].speed_rad_s, rtol=1e-5)
+
+
+def test_the_peak_speeds_resolve_the_closed_form_peak_from_a_coarse_grid():
+    from scipy.optimize import minimize_scalar
+
+    rotor, i1, i2, k, c = two_inertias(c=0.2)
+    torque = 10.0
+
+    def closed_form(speed):                     # |theta_2| of the 2 x 2 inverse, order 1
+        w = speed
+        kc = k + 1j * w * c
+        return abs(torque * kc / (w**4 * i1 * i2 - w**2 * kc * (i1 + i2)))
+
+    omega_n = np.sqrt(k * (1 / i1 + 1 / i2))
+    best = minimize_scalar(lambda x: -closed_form(x), bracket=(0.999 * omega_n, omega_n,
+                                                               1.001 * omega_n),
+                           tol=1e-12)
+    load = TorsionalAxialLoad(0, torque_n_m=torque, order=1)
+    coarse = torsional_axial_response(rotor, load, np.linspace(10.0, 1.5 * omega_n, 23))
+    near = np.abs(coarse.speed_rad_s / omega_n - 1) < 0.2    # the free twist aside (1/w^2)
+    assert np.abs(coarse.twist_rad[near, 1]).max() < 0.3 * closed_form(best.x)   # missed
+    extra = torsional_axial_peak_speeds(rotor, coarse)
+    assert not np.isin(extra, coarse.speed_rad_s).any()
+    fine = torsional_axial_response(rotor, load, np.union1d(coarse.speed_rad_s, extra))
+    near = np.abs(fine.speed_rad_s / omega_n - 1) < 0.2
+    top = np.flatnonzero(near)[np.argmax(np.abs(fine.twist_rad[near, 1]))]
+    # the zoom stops at a bracket of 1e-7 of the speed; the top amplitude is flat there
+    np.testing.assert_allclose(fine.speed_rad_s[top], best.x, rtol=2e-7)
+    np.testing.assert_allclose(np.abs(fine.twist_rad[top, 1]), closed_form(best.x), rtol=1e-9)
+    assert extra.size <= 11 * 20                     # one peak, at most 20 zooms
 
 
 def test_fixed_frequency_on_rigid_disks_is_the_same_at_every_speed():

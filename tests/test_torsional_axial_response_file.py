@@ -57,6 +57,12 @@ def test_axial_and_torsion_loads_from_the_file_in_closed_form(tmp_path):
                                   np.linspace(0.0, 600.0, 61))
     order2, fixed = torsional_axial_response_step(model)
     speeds = order2.speed_rad_s
+    # the grid, and speeds added across the 2x peak (the fixed line has none: a flat response)
+    assert np.isin(np.linspace(0.0, 600.0, 61), speeds).all() and speeds.size > 61
+    np.testing.assert_array_equal(fixed.speed_rad_s, np.linspace(0.0, 600.0, 61))
+    # the undamped crossing of 2x with the twist, sqrt(k / I) / 2, lies among the speeds
+    top = speeds[np.argmax(np.abs(order2.twist_rad[:, 1]))]
+    np.testing.assert_allclose(top, np.sqrt(K_TWIST / IP) / 2, rtol=1e-3)
     w = 2 * speeds
     twist = sdof(120.0 * np.exp(0.25j), IP, K_TWIST, CT, w)
     axial = sdof(900.0, M, K_AXIAL, CZ, w)
@@ -87,16 +93,17 @@ def test_axial_and_torsion_loads_from_the_file_in_closed_form(tmp_path):
     path = write_torsional_axial_response_table(tmp_path / "torsional_axial_response.csv",
                                                 result)
     rows = list(csv.DictReader(path.open()))
-    assert len(rows) == 2 * 61
+    assert len(rows) == speeds.size + 61
     assert set(rows[0]) >= {"line", "speed_rad_s", "speed_rpm", "frequency_hz",
                             "theta_z_1_amplitude_rad", "w_1_amplitude_m",
                             "span_0_torque_amplitude_n_m", "relative_residual"}
-    row = rows[61 + 7]
+    row = rows[speeds.size + 7]
     assert row["line"] == "100 Hz"
     assert float(row["speed_rpm"]) == pytest.approx(rpm(speeds[7]), rel=1e-6)
     assert float(row["theta_z_1_amplitude_rad"]) == pytest.approx(
         abs(sdof(50.0, IP, K_TWIST, CT, w100)), rel=1e-6)
     assert float(rows[7]["w_1_phase_rad"]) == pytest.approx(np.angle(axial[7]), abs=1e-6)
+    assert float(row["speed_rad_s"]) == pytest.approx(fixed.speed_rad_s[7], rel=1e-6)
 
 
 def test_the_figure_draws_each_quantity_with_units(tmp_path):
@@ -197,6 +204,12 @@ def test_response_without_a_lateral_excitation_takes_only_its_speeds(tmp_path):
     model = load(damped_doc(harmonic_load=[copy.deepcopy(LOADS[0])]), tmp_path)
     np.testing.assert_array_equal(model.torsional_axial_speeds_rad_s,
                                   model.analysis.speeds_rad_s)       # the default
+    assert model.torsional_axial_refine is True
+    grid = {"start": 0.0, "stop": 600.0, "num": 31}
+    plain = load(damped_doc(harmonic_load=[copy.deepcopy(LOADS[0])],
+                            response={"speeds_rad_s": grid, "refine": False}), tmp_path)
+    (r,) = torsional_axial_response_step(plain)
+    np.testing.assert_array_equal(r.speed_rad_s, np.linspace(0.0, 600.0, 31))
 
 
 def test_results_json_csv_and_figure_of_the_main_job(tmp_path):

@@ -938,19 +938,30 @@ def torsional_axial_response_step(spec) -> tuple:
 
     One :class:`~bladeshaft.response.TorsionalAxialResponse` per order (or fixed
     frequency) of the ``[[harmonic_load]]`` tables of direction ``"axial"`` / ``"torsion"``
-    (:attr:`~bladeshaft.inputs.ModelFile.torsional_axial_loads`), over their speeds, with
-    the analysis's ``coriolis`` and ``centrifugal_stiffening``; ``()`` without such loads
+    (:attr:`~bladeshaft.inputs.ModelFile.torsional_axial_loads`), over their speeds
+    (sorted, each once) with, unless ``[response] refine = false``, the speeds that resolve
+    each peak (:func:`~bladeshaft.response.torsional_axial_peak_speeds`), with the
+    analysis's ``coriolis`` and ``centrifugal_stiffening``; ``()`` without such loads
     (always with ``analysis.motion = "lateral"``, which refuses them).
     """
-    from .response import torsional_axial_response
+    from .response import torsional_axial_peak_speeds, torsional_axial_response
 
     loads = getattr(spec, "torsional_axial_loads", ())
     if not loads or getattr(spec.analysis, "motion", "lateral") == "lateral":
         return ()
-    return tuple(torsional_axial_response(
-        spec.rotor, group, spec.torsional_axial_speeds_rad_s,
-        coriolis=spec.analysis.coriolis, stiffening=spec.analysis.centrifugal_stiffening)
-        for group in loads)
+    options = {"coriolis": spec.analysis.coriolis,
+               "stiffening": spec.analysis.centrifugal_stiffening}
+    speeds = np.unique(spec.torsional_axial_speeds_rad_s)
+    out = []
+    for group in loads:
+        r = torsional_axial_response(spec.rotor, group, speeds, **options)
+        if spec.torsional_axial_refine:  # every peak resolved on the direct solve
+            extra = torsional_axial_peak_speeds(spec.rotor, r, **options)
+            if extra.size:
+                r = torsional_axial_response(spec.rotor, group, np.union1d(speeds, extra),
+                                             **options)
+        out.append(r)
+    return tuple(out)
 
 
 def refuse_torsional_axial(spec) -> None:

@@ -403,6 +403,8 @@ class ModelFile:
     lateral ``excitations`` never hold them (:func:`_torsional_axial_loads`)."""
     torsional_axial_speeds_rad_s: np.ndarray | None = None
     """Their response's speeds: ``[response] speeds_*``, else ``analysis.speeds_*``."""
+    torsional_axial_refine: bool = True
+    """``[response] refine``: add speeds that resolve each peak of their response."""
 
 
 # -- helpers shared by the tables -------------------------------------------------------
@@ -1356,32 +1358,36 @@ def _forced_response(doc: dict, rotor: Rotor, analysis: Analysis):
 
 
 def _torsional_axial_response(doc: dict, rotor: Rotor, analysis: Analysis):
-    """``(loads, speeds)`` of the axial/torsional ``[[harmonic_load]]`` tables, or ``((), None)``.
+    """``(loads, speeds, refine)`` of the axial/torsional ``[[harmonic_load]]`` tables.
 
-    The speeds are ``[response]``'s (the forced response's speeds), else the analysis
-    speeds. Without a lateral excitation, ``[response]`` holds only its speeds: its other
-    keys describe the lateral response (stations' orbits, truncation, refinement).
+    ``((), None, True)`` without them. The speeds are ``[response]``'s (the forced
+    response's speeds), else the analysis speeds; ``refine`` its ``refine`` (default
+    true). Without a lateral excitation, ``[response]`` holds only these: its other keys
+    describe the lateral response (stations, orbits, truncation, reference station).
     """
     tables = doc.get("harmonic_load", [])
     tables = _array_of_tables(tables, "harmonic_load") if tables else []
     loads = _torsional_axial_loads(tables, rotor, analysis)
     if not loads:
-        return (), None
+        return (), None, True
     table = doc.get("response", {})
     lateral = "unbalance" in doc or any(not _is_torsional_axial(t) for t in tables)
     if not lateral and isinstance(table, dict):
-        extra = sorted(set(table) - {"speeds_rad_s", "speeds_rpm"})
+        extra = sorted(set(table) - {"speeds_rad_s", "speeds_rpm", "refine"})
         if extra:
             raise ModelError(f"response.{extra[0]} describes the lateral forced response, and "
                              "this model has no lateral excitation ([[unbalance]], "
                              "[[harmonic_load]] of direction x or y); the axial/torsional "
-                             "loads take only response.speeds_rad_s (or speeds_rpm)")
+                             "loads take only response.speeds_rad_s (or speeds_rpm) and "
+                             "response.refine")
     speeds = _speeds(table, "response", required=False) if isinstance(table, dict) else None
     if speeds is None:
         speeds = analysis.speeds_rad_s
     if np.any(speeds < 0):
         raise ModelError("response.speeds_rad_s must be >= 0")
-    return loads, np.array(speeds, dtype=float)
+    refine = as_bool(table.get("refine", True) if isinstance(table, dict) else True,
+                     name="response.refine")
+    return loads, np.array(speeds, dtype=float), refine
 
 
 def _check_tables_cover(rotor, speeds: np.ndarray, name: str) -> None:
@@ -1938,4 +1944,5 @@ def model_from_mapping(doc: dict, *, path: str | Path,
         disk_fe_params=disk_params,
         torsional_axial_loads=torsional[0],
         torsional_axial_speeds_rad_s=torsional[1],
+        torsional_axial_refine=torsional[2],
     )

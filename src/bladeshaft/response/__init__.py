@@ -77,6 +77,7 @@ from .torsional_axial import (
     NodalDiameterZeroBlades,
     TorsionalAxialLoad,
     TorsionalAxialResponse,
+    torsional_axial_peak_speeds,
     torsional_axial_response,
 )
 
@@ -87,4 +88,5 @@ __all__ = ["LOAD_DIRECTIONS", "RESPONSE_DOFS", "Unbalance", "HarmonicLoad", "Exc
            "von_mises_components",
            # axial/torsional loads and the ND = 0 blades (issue 18; torsional_axial.py)
            "TORSIONAL_AXIAL_LOAD_DIRECTIONS", "TorsionalAxialLoad", "TorsionalAxialResponse",
-           "NodalDiameterZeroBlades", "torsional_axial_response"]
+           "NodalDiameterZeroBlades", "torsional_axial_response",
+           "torsional_axial_peak_speeds"]

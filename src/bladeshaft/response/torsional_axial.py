@@ -49,7 +49,16 @@ from .blades import ellipse_peak
 from .system import RESIDUAL_BOUND
 
 __all__ = ["TORSIONAL_AXIAL_LOAD_DIRECTIONS", "NodalDiameterZeroBlades", "TorsionalAxialLoad",
-           "TorsionalAxialResponse", "torsional_axial_response"]
+           "TorsionalAxialResponse", "torsional_axial_peak_speeds", "torsional_axial_response"]
+
+PEAK_ZOOM_POINTS = 11
+"""Speeds of each zoom of :func:`torsional_axial_peak_speeds` (the bracket shrinks 5-fold)."""
+
+PEAK_RTOL = 1e-7
+"""The zoom stops when the bracket is this narrow relative to its speed."""
+
+MAX_PEAKS = 50
+"""Most peaks :func:`torsional_axial_peak_speeds` refines (the largest first)."""
 
 TORSIONAL_AXIAL_LOAD_DIRECTIONS = ("axial", "torsion")
 """The model file's ``[[harmonic_load]] direction`` of these loads: an axial force
@@ -409,3 +418,63 @@ def torsional_axial_response(rotor: Rotor, loads: Sequence[TorsionalAxialLoad] |
         axial_m=axial, twist_rad=twist, span_torque_n_m=span, coupling_torque_n_m=couplings,
         blades=_blades(rotor, names, x), coordinates=names, vector=x,
         relative_residual=residual)
+
+
+def _peak_quantities(r: TorsionalAxialResponse) -> np.ndarray:
+    """``(K, Q)``: the largest ``|theta_z|``, the largest ``|w|``, each disk's tip peak."""
+    cols = [np.abs(r.twist_rad).max(axis=1), np.abs(r.axial_m).max(axis=1)]
+    cols += [b.tip_amplitude_m for b in r.blades]
+    return np.stack(cols, axis=1)
+
+
+def torsional_axial_peak_speeds(rotor: Rotor, response: TorsionalAxialResponse, *,
+                                coriolis: bool = True, stiffening: bool = True) -> np.ndarray:
+    """Speeds that resolve every peak of ``response`` between its sweep's speeds [rad/s].
+
+    Each interior local maximum of the largest twist, the largest axial amplitude or a
+    disk's blade tip amplitude (over ``response``'s speeds, which must increase) is
+    bracketed by its two neighbours and zoomed on the direct solve: :data:`PEAK_ZOOM_POINTS`
+    speeds across the bracket, the bracket then the two around the largest, until it is
+    :data:`PEAK_RTOL` of the speed wide (at most :data:`MAX_PEAKS` peaks, the largest
+    first). Every speed solved on the way is returned (sorted, without those of
+    ``response``), so a response over their union draws each peak as it is and holds its
+    top to the zoom's precision, whatever the grid (the lateral response's refinement
+    finds its peaks from the Campbell resonances instead, :mod:`bladeshaft.response.
+    criteria`).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor ``response`` was solved on.
+    response : TorsionalAxialResponse
+    coriolis, stiffening : bool
+        As the response was solved.
+    """
+    if not isinstance(response, TorsionalAxialResponse):
+        raise ModelError(f"response must be a TorsionalAxialResponse; got "
+                         f"{type(response).__name__}")
+    speeds = response.speed_rad_s
+    if speeds.size < 3 or np.any(np.diff(speeds) <= 0):
+        return np.zeros(0)
+    values = _peak_quantities(response)
+    values = np.where(response.verified[:, None], values, 0.0)
+    found = []
+    for j in range(values.shape[1]):
+        v = values[:, j]
+        inner = np.flatnonzero((v[1:-1] > v[:-2]) & (v[1:-1] >= v[2:])) + 1
+        found += [(float(v[i]), int(i), j) for i in inner if v[i] > 0]
+    found.sort(reverse=True)
+    extra = []
+    for _, i, j in found[:MAX_PEAKS]:
+        lo, hi = float(speeds[i - 1]), float(speeds[i + 1])
+        while hi - lo > PEAK_RTOL * max(abs(hi), 1.0):
+            grid = np.linspace(lo, hi, PEAK_ZOOM_POINTS)
+            zoom = torsional_axial_response(rotor, response.loads, grid, coriolis=coriolis,
+                                            stiffening=stiffening)
+            v = np.where(zoom.verified, _peak_quantities(zoom)[:, j], 0.0)
+            m = int(np.argmax(v))
+            extra.append(grid)
+            lo, hi = float(grid[max(m - 1, 0)]), float(grid[min(m + 1, grid.size - 1)])
+    if not extra:
+        return np.zeros(0)
+    return np.setdiff1d(np.unique(np.concatenate(extra)), speeds)
