@@ -378,3 +378,17 @@ def test_exactly_at_an_undamped_resonance_is_a_named_solver_error():
     with pytest.raises(SolverError, match=r"singular at 100 rad/s.*undamped natural frequency"):
         torsional_axial_response(rotor, TorsionalAxialLoad(1, torque_n_m=1.0, order=1),
                                  [100.0])
+
+
+def test_the_peak_zoom_of_an_undamped_train_stays_finite():
+    rotor, i1, i2, k, _ = two_inertias(c=0.0)
+    omega_n = np.sqrt(k * (1 / i1 + 1 / i2))
+    load = TorsionalAxialLoad(0, torque_n_m=1.0, order=1)
+    coarse = torsional_axial_response(rotor, load, np.linspace(10.0, 1.5 * omega_n, 23))
+    extra = torsional_axial_peak_speeds(rotor, coarse)
+    assert extra.size and np.all(np.isfinite(extra))
+    fine = torsional_axial_response(rotor, load, np.union1d(coarse.speed_rad_s, extra))
+    # the largest amplitude sits at the undamped natural frequency, to the zoom's bracket
+    near = np.abs(fine.speed_rad_s / omega_n - 1) < 0.2
+    top = np.flatnonzero(near)[np.argmax(np.abs(fine.twist_rad[near, 1]))]
+    np.testing.assert_allclose(fine.speed_rad_s[top], omega_n, rtol=1e-6)

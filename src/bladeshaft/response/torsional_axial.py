@@ -436,7 +436,8 @@ def torsional_axial_peak_speeds(rotor: Rotor, response: TorsionalAxialResponse, 
     bracketed by its two neighbours and zoomed on the direct solve: :data:`PEAK_ZOOM_POINTS`
     speeds across the bracket, the bracket then the two around the largest, until it is
     :data:`PEAK_RTOL` of the speed wide (at most :data:`MAX_PEAKS` peaks, the largest
-    first). Every speed solved on the way is returned (sorted, without those of
+    first; an undamped peak's zoom stops before the speed where the dynamic stiffness is
+    exactly singular). Every speed solved on the way is returned (sorted, without those of
     ``response``), so a response over their union draws each peak as it is and holds its
     top to the zoom's precision, whatever the grid (the lateral response's refinement
     finds its peaks from the Campbell resonances instead, :mod:`bladeshaft.response.
@@ -469,8 +470,11 @@ def torsional_axial_peak_speeds(rotor: Rotor, response: TorsionalAxialResponse, 
         lo, hi = float(speeds[i - 1]), float(speeds[i + 1])
         while hi - lo > PEAK_RTOL * max(abs(hi), 1.0):
             grid = np.linspace(lo, hi, PEAK_ZOOM_POINTS)
-            zoom = torsional_axial_response(rotor, response.loads, grid, coriolis=coriolis,
-                                            stiffening=stiffening)
+            try:
+                zoom = torsional_axial_response(rotor, response.loads, grid,
+                                                coriolis=coriolis, stiffening=stiffening)
+            except SolverError:  # an undamped peak: its top is a singularity, kept unsolved
+                break
             v = np.where(zoom.verified, _peak_quantities(zoom)[:, j], 0.0)
             m = int(np.argmax(v))
             extra.append(grid)
