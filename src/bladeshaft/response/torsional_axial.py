@@ -57,6 +57,8 @@ PEAK_ZOOM_POINTS = 11
 PEAK_RTOL = 1e-7
 """The zoom stops when the bracket is this narrow relative to its speed."""
 
+_CHUNK_BYTES = 64 * 1024**2  # complex fields of the points evaluated at once
+
 MAX_PEAKS = 50
 """Most peaks :func:`torsional_axial_peak_speeds` refines (the largest first)."""
 
@@ -317,8 +319,14 @@ def _blades(rotor: Rotor, coordinates: tuple[str, ...], vectors: np.ndarray):
         radius = np.hypot(nd0.nodes[:, 0], nd0.nodes[:, 1])
         tip = int(np.argmax(radius))
         tip_d = q @ modes[tip].T                               # (K, 3)
-        every = np.einsum("pib,kb->kpi", modes, q)             # (K, P, 3)
-        peaks = ellipse_peak(every, axis=2)                    # (K, P)
+        # every point's peak, in chunks of speeds: (K, P, 3) complex fields of a large FE
+        # disk would not fit in memory at once
+        peaks = np.empty((q.shape[0], modes.shape[0]))
+        chunk = max(1, _CHUNK_BYTES // (16 * 3 * modes.shape[0]))
+        for start in range(0, q.shape[0], chunk):
+            part = slice(start, start + chunk)
+            every = np.einsum("pib,kb->kpi", modes, q[part])   # (k, P, 3)
+            peaks[part] = ellipse_peak(every, axis=2)
         out.append(NodalDiameterZeroBlades(
             index=i, station=disk.station, name=prefix, modal_amplitude=np.array(q),
             tip_point=tip, tip_position_m=np.array(nd0.nodes[tip], dtype=float),
