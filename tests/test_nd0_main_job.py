@@ -305,3 +305,28 @@ def test_an_unverified_point_is_no_result(tmp_path):
     doc = torsional_axial_dict(broken)
     assert doc["verification"]["failed"] == [{"speed_rad_s": 150.0, "mode": 3}]
     assert None in doc["frequency_hz"][3] and doc["verification"]["verified"] is False
+
+
+def test_torsional_axial_main_job_writes_the_torque_response_in_closed_form(tmp_path):
+    """motion = "torsional_axial" with a ``direction = "torsion"`` load: the family alone
+    and its forced response, the fan-end twist against the two-inertia receptance."""
+    speeds = np.linspace(10.0, 2000.0, 23)
+    doc = two_inertias()
+    doc["harmonic_load"] = [{"station": 1, "direction": "torsion", "moment_n_m": 100.0,
+                             "order": 1}]
+    doc["response"] = {"speeds_rad_s": list(speeds), "refine": False}
+    out = tmp_path / "out"
+    analyze(load(doc, tmp_path), out)
+    document = json.loads((out / "results.json").read_text())
+    assert "whirl" not in document and document["status"] == "complete"
+    for name in ("torsional_axial_response.csv", "torsional_axial_response_1x.png"):
+        assert (out / name).is_file()
+    (entry,) = document["torsional_axial_response"]
+    assert entry["line"] == "1x" and np.allclose(entry["speed_rad_s"], speeds)
+    # two inertias joined by the span and the coupling in parallel, torque on inertia 2
+    k, w = G * J / L + KC, speeds
+    dyn = np.array([[[k + 1j * x * CC - x * x * J1, -(k + 1j * x * CC)],
+                     [-(k + 1j * x * CC), k + 1j * x * CC - x * x * J2]] for x in w])
+    twist = np.linalg.solve(dyn, np.broadcast_to([0.0, 100.0], (w.size, 2))[..., None])[..., 0]
+    got = np.array(entry["theta_z_amplitude_rad"])
+    assert np.allclose(got, np.abs(twist), rtol=1e-9, atol=0)

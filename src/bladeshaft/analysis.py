@@ -337,6 +337,10 @@ class AnalysisResult:
     spool_harmonic_responses: tuple = ()
     """Several shafts: one :class:`~bladeshaft.response.spools.SpoolHarmonicResponse` per
     shaft and order (or fixed frequency) of its ``[[harmonic_load]]`` tables."""
+    torsional_axial_responses: tuple = ()
+    """``analysis.motion`` not lateral: one :class:`~bladeshaft.response.
+    TorsionalAxialResponse` per order (or fixed frequency) of the ``[[harmonic_load]]``
+    tables of direction ``"axial"`` / ``"torsion"`` (:func:`torsional_axial_response_step`)."""
     spool_frf: object | None = None
     """Several shafts: the ``[frf]`` receptances
     (:class:`~bladeshaft.response.spools.SpoolFrequencyResponse`), or ``None``."""
@@ -925,7 +929,10 @@ def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> An
         return AnalysisResult(spec=spec, campbell=None, uncoupled=UncoupledSweeps(),
                               resonances=(), torsional_axial=step(
                                   "torsional/axial sweep", TORSIONAL_AXIAL_STAGE,
-                                  torsional_axial_step, spec))
+                                  torsional_axial_step, spec),
+                              torsional_axial_responses=step(
+                                  "torsional/axial response", None,
+                                  torsional_axial_response_step, spec))
     coupled = verified_only(step("campbell", "Campbell sweep", campbell_step, spec))
     reported = coupled.lowest(spec.analysis.n_modes)
     uncoupled = step("uncoupled", "uncoupled sweeps", uncoupled_step, spec)
@@ -950,11 +957,44 @@ def run(spec, *, log: Log | None = None, progress: Progress | None = None) -> An
         # motion = "all": the torsional/axial family besides (None for "lateral")
         torsional_axial=(None if motion == "lateral" else step(
             "torsional/axial sweep", TORSIONAL_AXIAL_STAGE, torsional_axial_step, spec)),
+        torsional_axial_responses=step("torsional/axial response", None,
+                                       torsional_axial_response_step, spec),
     )
 
 
 TORSIONAL_AXIAL_STAGE = "torsional/axial sweep"
 """The :data:`STAGES` name of :func:`torsional_axial_step`."""
+
+
+def torsional_axial_response_step(spec) -> tuple:
+    """The steady state under the axial forces and torques of the model file (issue 18).
+
+    One :class:`~bladeshaft.response.TorsionalAxialResponse` per order (or fixed
+    frequency) of the ``[[harmonic_load]]`` tables of direction ``"axial"`` / ``"torsion"``
+    (:attr:`~bladeshaft.inputs.ModelFile.torsional_axial_loads`), over their speeds
+    (sorted, each once) with, unless ``[response] refine = false``, the speeds that resolve
+    each peak (:func:`~bladeshaft.response.torsional_axial_peak_speeds`), with the
+    analysis's ``coriolis`` and ``centrifugal_stiffening``; ``()`` without such loads
+    (always with ``analysis.motion = "lateral"``, which refuses them).
+    """
+    from .response import torsional_axial_peak_speeds, torsional_axial_response
+
+    loads = getattr(spec, "torsional_axial_loads", ())
+    if not loads or getattr(spec.analysis, "motion", "lateral") == "lateral":
+        return ()
+    options = {"coriolis": spec.analysis.coriolis,
+               "stiffening": spec.analysis.centrifugal_stiffening}
+    speeds = np.unique(spec.torsional_axial_speeds_rad_s)
+    out = []
+    for group in loads:
+        r = torsional_axial_response(spec.rotor, group, speeds, **options)
+        if spec.torsional_axial_refine:  # every peak resolved on the direct solve
+            extra = torsional_axial_peak_speeds(spec.rotor, r, **options)
+            if extra.size:
+                r = torsional_axial_response(spec.rotor, group, np.union1d(speeds, extra),
+                                             **options)
+        out.append(r)
+    return tuple(out)
 
 
 @dataclass(frozen=True, eq=False)

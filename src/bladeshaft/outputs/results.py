@@ -29,7 +29,9 @@ curve across speeds form one continuous mode), ``label`` [K][n] (what the mode i
 ``stiffness_sweeps``), ``resonances`` (engine-order crossings, with the ``label``),
 ``uncoupled`` and ``stiffness_sweeps`` (the same layout, over speed or stiffness scale),
 ``convergence``, ``interference`` (with the engine-order ``margins``),
-``operating_range_rad_s`` (and ``in_operating_range`` on each resonance), ``status``
+``operating_range_rad_s`` (and ``in_operating_range`` on each resonance),
+``torsional_axial_response`` (the axial forces and torques of ``analysis.motion`` not
+lateral: :mod:`bladeshaft.outputs.torsional_axial_response`), ``status``
 (``"complete"``, or ``"unverified"`` with ``unverified`` naming the sweeps, speeds and
 modes that failed their check), ``verification`` in every sweep (``max_backward_error``,
 ``backward_error_bound``, ``verified``, ``count_method`` (per point: how its number of
@@ -639,7 +641,8 @@ def results_document(result: AnalysisResult, *, command: str | None = None) -> d
     if getattr(result, "torsional_axial", None) is not None:  # motion = "all"
         out["motion"] = result.spec.analysis.motion
         out["torsional_axial"] = torsional_axial_dict(result)
-    failures = unverified_sweeps(result) + spool_response_failures(result)
+    failures = (unverified_sweeps(result) + spool_response_failures(result)
+                + _torsional_axial_response_entry(out, result))
     out["status"] = "complete" if not failures else "unverified"
     if failures:  # which sweeps, speeds and modes failed their check (no numbers there)
         out["unverified"] = failures
@@ -663,13 +666,29 @@ def _torsional_axial_document(result: AnalysisResult, command: str | None) -> di
     operating = result.spec.analysis.operating_range_rad_s
     if operating is not None:
         out["operating_range_rad_s"] = list(operating)
-    failures = unverified_sweeps(result)
+    failures = unverified_sweeps(result) + _torsional_axial_response_entry(out, result)
     out["status"] = "complete" if not failures else "unverified"
     if failures:
         out["unverified"] = failures
     out["provenance"] = provenance(result, command)
     out["units"] = {name: units_of(name) for name in _UNITS}
     return out
+
+
+def _torsional_axial_response_entry(out: dict, result: AnalysisResult) -> list[str]:
+    """``out["torsional_axial_response"]`` (axial forces, torques), when there are any.
+
+    Returns its failed checks (unverified solves), for the document's ``status``.
+    """
+    if not getattr(result, "torsional_axial_responses", ()):
+        return []
+    from .torsional_axial_response import (
+        torsional_axial_response_failures,
+        torsional_axial_response_summary,
+    )
+
+    out["torsional_axial_response"] = torsional_axial_response_summary(result)
+    return torsional_axial_response_failures(result)
 
 
 _UNITS = ("speed_rad_s", "frequency_hz", "growth_rate_1_s", "growth_rate_tolerance_1_s",
@@ -882,6 +901,10 @@ def write_analysis(out_dir: str | Path, result: AnalysisResult, *,
     if getattr(result, "torsional_axial", None) is not None:  # motion not lateral
         write_torsional_axial_campbell_csv(out / "torsional_axial_campbell.csv", result)
         write_torsional_axial_resonance_table(out / "torsional_axial_resonances.csv", result)
+    if getattr(result, "torsional_axial_responses", ()):
+        from .torsional_axial_response import write_torsional_axial_response_table
+
+        write_torsional_axial_response_table(out / "torsional_axial_response.csv", result)
     if result.campbell is None:  # motion = "torsional_axial": no lateral files
         write_results(out / "results.json", document)
         return document

@@ -27,6 +27,7 @@ from .response import (
     orbit_diagram,
     polar_diagram,
     spool_response_diagram,
+    torsional_axial_response_diagram,
 )
 from .rotor import shaft_line_diagram
 
@@ -42,7 +43,7 @@ __all__ = ["figure_names", "response_figure_names", "response_figures", "main_jo
 def figure_names(result: AnalysisResult) -> list[str]:
     """File names of :func:`main_job_figures`, in order, without drawing anything."""
     if result.campbell is None:  # motion = "torsional_axial": the family alone
-        return torsional_axial_figure_names(result)
+        return torsional_axial_figure_names(result) + torsional_axial_response_names(result)
     names = ["campbell.png", *torsional_axial_figure_names(result)]
     if result.critical_speed_map is not None:
         names.append("critical_speed_map.png")
@@ -58,7 +59,13 @@ def figure_names(result: AnalysisResult) -> list[str]:
                   for s in result.interference.speeds_rad_s]
     if getattr(result, "spool_responses", ()):
         names.append("spool_response.png")
-    return names + response_figure_names(result)
+    return names + response_figure_names(result) + torsional_axial_response_names(result)
+
+
+def torsional_axial_response_names(result: AnalysisResult) -> list[str]:
+    """``torsional_axial_response_<line>.png`` per order / fixed frequency (issue 18)."""
+    return [f"torsional_axial_response_{_slug(r.line)}.png"
+            for r in getattr(result, "torsional_axial_responses", ())]
 
 
 def torsional_axial_figure_names(result: AnalysisResult) -> list[str]:
@@ -188,6 +195,7 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     cap = getattr(an, "max_frequency_hz", None)
     if result.campbell is None:  # motion = "torsional_axial"
         yield from torsional_axial_figures(result)
+        yield from _torsional_axial_response_figures(result)
         return
     names = iter(figure_names(result))
     yield next(names), campbell_diagram(
@@ -233,6 +241,15 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
             operating_range_rad_s=an.operating_range_rad_s)
     if result.response is not None:
         yield from response_figures(result)
+    yield from _torsional_axial_response_figures(result)
+
+
+def _torsional_axial_response_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
+    """One amplitude-against-speed figure per line of the axial forces and torques."""
+    for name, r in zip(torsional_axial_response_names(result),
+                       getattr(result, "torsional_axial_responses", ()), strict=True):
+        yield name, torsional_axial_response_diagram(
+            r, operating_range_rad_s=result.spec.analysis.operating_range_rad_s)[0]
 
 
 def save_main_job_figures(result: AnalysisResult, out_dir, *,
