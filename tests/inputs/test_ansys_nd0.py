@@ -187,6 +187,8 @@ def test_model_file_brings_the_nd0_set_with_the_motion(tmp_path):
                                       getattr(assemble_torsional_axial(by_hand, 1e5), key))
     lines = model_summary_lines(model, estimate=False)
     assert any("6 ND = 0 mode(s) at 6.704e+05" in line for line in lines), lines
-    (tmp_path / "model.toml").write_text(text.replace('motion = "torsional_axial"',
-                                                      'motion = "lateral"'))
+    # the lateral motion (which refuses the thrust and torsional keys) reads no ND = 0 set
+    lateral = text.replace('motion = "torsional_axial"', 'motion = "lateral"').replace(
+        'kzz = 1e10\ntorsional_stiffness_n_m_rad = 1e5\n', '')
+    (tmp_path / "model.toml").write_text(lateral)
     assert load_model(tmp_path / "model.toml").rotor.disks[0].nd0 is None
