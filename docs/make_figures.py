@@ -3,10 +3,11 @@
     python docs/make_figures.py            # from the repository root; about a minute
 
 Each figure is the one ``bladeshaft analyze`` writes for an example (the E3-like fan, the
-two-stage rotor, the two-spool engine, the drive train's torsional/axial family), the study summary of the README's grid on the
-lumped fan (``bladeshaft study``, two local Dask workers) or one of the README's Python
-snippets, saved with PNG optimization (the pixels of the run's file, a smaller file). FE
-disks are cached in the user cache folder as by any run.
+two-stage rotor, the two-spool engine, the drive train's torsional/axial family and its
+torque responses), the study summary of the README's grid on the lumped fan (``bladeshaft
+study``, two local Dask workers) or one of the README's Python snippets, saved with PNG
+optimization (the pixels of the run's file, a smaller file). FE disks are cached in the
+user cache folder as by any run.
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ FROM_RUNS = {
     "two_spool_unbalance.png": ("two_spool", "spool_response.png"),
     "drive_train_torsional_campbell.png": ("drive_train", "torsional_axial_campbell.png"),
     "drive_train_campbell_all.png": ("drive_train", "campbell_all.png"),
+    "drive_train_response_100_hz.png": ("drive_train", "torsional_axial_response_100_hz.png"),
+    "drive_train_response_2x.png": ("drive_train", "torsional_axial_response_2x.png"),
 }
 STUDY = "lumped_fan_study_summary.png"
 STABILITY = "two_stage_stability.png"

@@ -14,7 +14,10 @@
 - the flexible fan's lowest train mode (fan against generator, about 35 Hz, far below
   the blades' 80 Hz) within 3 % below the rigid fan's, as blade flexibility lowers it;
 - the blade-dominated mode (``fan ND0``) crossing the 120 Hz line where a direct solve
-  puts it.
+  puts it;
+- the torque responses of the file (the 100 Hz air-gap torque at the generator, the 2x
+  ripple at the gearbox) against ``(K + i w C - w^2 M) X = F`` solved here, and the
+  README's numbers of them.
 """
 
 import json
@@ -199,3 +202,94 @@ def test_blade_flexibility_lowers_the_train_mode_and_the_120_hz_crossing(job, tm
     modes = torsional_axial_modes(assemble_torsional_axial(model.rotor, blade["speed_rad_s"]))
     assert np.min(np.abs(modes.frequencies_hz - 120.0)) < 1e-4 * 120.0
     assert not [r for r in family["resonances"] if r["line"] == "100 Hz"]
+
+
+def _direct_solve(rotor, speed, w, loads):
+    """``X`` of ``(K + i w C - w^2 M) X = F`` on the assembled axial/torsional system."""
+    mats = assemble_torsional_axial(rotor, speed)
+    force = np.zeros(len(mats.coordinates), dtype=complex)
+    for station, torque in loads:
+        force[mats.coordinates.index(f"theta_z_{station}")] += torque
+    dyn = mats.stiffness + 1j * w * mats.damping - w * w * mats.mass
+    return mats.coordinates, np.linalg.solve(dyn, force)
+
+
+@pytest.mark.parametrize("line", ["100 Hz", "2x"])
+def test_torque_responses_against_a_direct_solve(job, line):
+    """The example's air-gap torque (100 Hz at the generator) and 2x coupling ripple:
+    twist, span and coupling torque and the fan's ND = 0 tip amplitude from the main job
+    against ``(K + i w C - w^2 M) X = F`` solved here, the tip from the stored ND = 0
+    shapes (the largest-radius point, ``D = sum_n q_n psi_n``, its peak over a period the
+    ellipse's major semi-axis ``sqrt((|D|^2 + |D . D|) / 2)``)."""
+    _, doc = job
+    (entry,) = [e for e in doc["torsional_axial_response"] if e["line"] == line]
+    model = load_model(EXAMPLE / "model.toml")
+    rotor = model.rotor
+    tables = [t for t in SPEC["harmonic_load"]
+              if (f"{t['frequency_hz']:g} Hz" if "frequency_hz" in t else f"{t['order']:g}x")
+              == line]
+    loads = [(t["station"], t["moment_n_m"]) for t in tables]
+    nd0 = rotor.disks[0].nd0
+    tip = int(np.argmax(np.hypot(nd0.nodes[:, 0], nd0.nodes[:, 1])))
+    assert entry["blades"][0]["tip_point"] == tip
+    psi = np.asarray(nd0.modes)[tip]                          # (3, b)
+    s = SPEC["shaft"]
+    z = np.array(s["positions_m"])
+    gj_l = (s["shear_modulus_pa"] * np.pi * (np.array(s["outer_diameter_m"])**4
+            - np.array(s["inner_diameter_m"])**4) / 32 / np.diff(z))
+    cp = SPEC["torsional_coupling"][0]
+    speeds = np.array(entry["speed_rad_s"])
+    rpm_ = np.array(entry["speed_rpm"])
+    # a speed in the operating range, the top, and the largest span torque's
+    span_written = np.array(entry["span_torque_amplitude_n_m"], dtype=float)
+    picks = {int(np.argmin(np.abs(rpm_ - 3600.0))), speeds.size - 1,
+             int(np.argmax(span_written.max(axis=1)))}
+    for k in sorted(picks):
+        speed = speeds[k]
+        w = (2 * np.pi * tables[0]["frequency_hz"] if "frequency_hz" in tables[0]
+             else tables[0]["order"] * speed)
+        names, x = _direct_solve(rotor, speed, w, loads)
+        twist = np.array([x[names.index(f"theta_z_{j}")] for j in range(z.size)])
+        np.testing.assert_allclose(entry["theta_z_amplitude_rad"][k], np.abs(twist),
+                                   rtol=1e-12, atol=1e-14 * np.abs(twist).max())
+        np.testing.assert_allclose(span_written[k], np.abs(gj_l * np.diff(twist)),
+                                   rtol=1e-12)
+        coupling = ((cp["stiffness_n_m_rad"] + 1j * w * cp["damping_n_m_s_rad"])
+                    * (twist[cp["station_b"]] - twist[cp["station_a"]]))
+        np.testing.assert_allclose(entry["coupling_torque_amplitude_n_m"][k][0],
+                                   abs(coupling), rtol=1e-12)
+        q = np.array([x[names.index(f"fan.q0_{n + 1}")] for n in range(nd0.n_modes)])
+        d = psi @ q
+        peak = np.sqrt((np.vdot(d, d).real + abs(d @ d)) / 2)
+        np.testing.assert_allclose(entry["blades"][0]["tip_amplitude_m"][k], peak, rtol=1e-12)
+
+
+def test_torque_responses_say_what_the_readme_says(job):
+    """The README's numbers of the drive train's torque responses, and where their peaks
+    lie: the 2x span torque's at the 2x crossing of the train mode (``T2``, the written
+    resonance), the 2x tip's at the top speed, where 2x meets the fan's ND = 0 family."""
+    out, doc = job
+    for name in ("100_hz", "2x"):
+        assert (out / f"torsional_axial_response_{name}.png").stat().st_size > 10_000
+    lo, hi = SPEC["analysis"]["operating_range_rpm"]
+    got = {}
+    for e in doc["torsional_axial_response"]:
+        rpm_ = np.array(e["speed_rpm"])
+        span = np.array(e["span_torque_amplitude_n_m"], dtype=float).max(axis=1)
+        coupling = np.array(e["coupling_torque_amplitude_n_m"], dtype=float)[:, 0]
+        tip = np.array(e["blades"][0]["tip_amplitude_m"], dtype=float)
+        inside = (rpm_ >= lo) & (rpm_ <= hi)
+        got[e["line"]] = {"span": span.max(), "span_rpm": rpm_[np.argmax(span)],
+                          "coupling": coupling.max(), "tip_inside": tip[inside].max(),
+                          "tip": tip.max(), "tip_rpm": rpm_[np.argmax(tip)]}
+    hz, x2 = got["100 Hz"], got["2x"]
+    # 100 Hz at the generator: its 150 kg m^2 carries the torque, ~4 % reaches the shaft
+    assert f"{hz['span']:.3g} {hz['coupling']:.3g}" == "11.3 10.3"
+    assert f"{hz['tip_inside'] * 1e6:.3g} {hz['tip'] * 1e6:.3g}" == "1.39 11"
+    assert hz["tip_rpm"] == 300.0  # the lowest speed: fan ND0 (103.5 Hz at rest) nearest
+    assert f"{x2['span']:.4g} {x2['coupling']:.4g}" == "3765 3533"
+    assert f"{x2['tip_inside'] * 1e6:.3g} {x2['tip'] * 1e3:.3g}" == "20.6 1.24"
+    assert x2["tip_rpm"] == 4500.0
+    (t2,) = [r for r in doc["torsional_axial"]["resonances"]
+             if r["line"] == "2x" and r["mode"] == 2]
+    assert abs(x2["span_rpm"] / t2["speed_rpm"] - 1) < 1e-3
