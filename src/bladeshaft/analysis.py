@@ -1135,9 +1135,36 @@ def torsional_axial_summary_lines(spec) -> list[str]:
                  + ", fixed frequencies "
                  + (", ".join(f"{f:g}" for f in fixed) + " Hz" if fixed else "none")
                  + "; critical speeds on the 1x line")
+    lines += _torsional_axial_load_lines(spec)
     if motion == "torsional_axial":
         lines.append("lateral family: not solved (motion = 'torsional_axial'); give motion = "
                      "'all' for both families")
+    return lines
+
+
+def _torsional_axial_load_lines(spec) -> list[str]:
+    """``bladeshaft check``'s lines of the axial forces and torques.
+
+    One line per load (its line, station, amplitude with its unit, phase), then the speeds
+    their response is solved at (:func:`torsional_axial_response_step`).
+    """
+    groups = getattr(spec, "torsional_axial_loads", ())
+    lines = []
+    number = 0
+    for group in groups:
+        for load in group:
+            number += 1
+            parts = [p for p in (f"axial force {load.axial_force_n:.4g} N"
+                                 if load.axial_force_n else "",
+                                 f"torque {load.torque_n_m:.4g} N m" if load.torque_n_m else "")
+                     if p]
+            lines.append(f"torsional/axial load {number}: {load.line} line, station "
+                         f"{load.station}, {' and '.join(parts)}, phase {load.phase_rad:g} rad")
+    if groups:
+        speeds = np.unique(spec.torsional_axial_speeds_rad_s)
+        lines.append(f"torsional/axial response: {len(groups)} line(s) at {speeds.size} speeds "
+                     f"from {speeds[0]:g} to {speeds[-1]:g} rad/s"
+                     + (", every peak refined" if spec.torsional_axial_refine else ""))
     return lines
 
 
