@@ -1156,20 +1156,47 @@ def _motion(doc: dict) -> str:
     return as_choice(value, name="analysis.motion", choices=MOTIONS)
 
 
-def _check_torsional_axial(rotor: Rotor, motion: str) -> None:
+def _check_torsional_axial(rotor: Rotor, motion: str) -> int | None:
     """With ``motion`` not lateral: the rotor's axial/torsional model must assemble.
 
     A shaft of elements, every flexible disk's ND = 0 set, every coordinate with mass:
-    checked at load rather than deep in a sweep.
+    checked at load rather than deep in a sweep. Returns the family's order (its number
+    of coordinates after clamps, which is its number of curves); ``None`` for the lateral
+    motion.
     """
     from ..torsional_axial import assemble_torsional_axial
 
     if motion == "lateral":
-        return
+        return None
     try:
-        assemble_torsional_axial(rotor, 0.0)
+        return len(assemble_torsional_axial(rotor, 0.0).coordinates)
     except ModelError as exc:
         raise ModelError(f"analysis.motion = {motion!r}: {exc}") from None
+
+
+def _check_n_modes(rotor: Rotor, analysis: Analysis, family_order: int | None) -> None:
+    """``analysis.n_modes`` against the order of the family (or families) it reports.
+
+    ``"lateral"`` and ``"all"``: at most the lateral order (the lateral family reports its
+    lowest ``n_modes``; with ``"all"`` the torsional/axial family reports all its curves
+    when it has fewer). ``"torsional_axial"``: at most that family's order
+    (``family_order``, :attr:`bladeshaft.torsional_axial.TorsionalAxialSweep.n_modes`: two
+    per unclamped station plus the flexible disks' ND = 0 modes), the lateral order
+    meaning nothing to a run that solves no lateral family.
+    """
+    n = analysis.n_modes
+    if n is None:
+        return
+    if analysis.motion == "torsional_axial":
+        if n > family_order:
+            raise ModelError(f"analysis.n_modes must be <= the torsional/axial family's "
+                             f"{family_order} modes (motion = 'torsional_axial': two per "
+                             f"unclamped station plus the flexible disks' ND = 0 modes); got "
+                             f"{n}")
+        return
+    if n > rotor.n_dof:
+        raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
+                         f"{n}")
 
 
 def _refuse_band_motion(analysis: Analysis) -> None:
@@ -2115,13 +2142,12 @@ def model_from_mapping(doc: dict, *, path: str | Path,
                                          name="disk.cache"):
         fe_cache = ArrayCache(cache_dir)
     analysis = _analysis(doc["analysis"], rotor)
+    family_order = None
     if analysis.motion != "lateral":
         _refuse_band_motion(analysis)
-        _check_torsional_axial(rotor, analysis.motion)
+        family_order = _check_torsional_axial(rotor, analysis.motion)
         _refuse_lateral_sections(doc, analysis.motion)
-    if analysis.n_modes is not None and analysis.n_modes > rotor.n_dof:
-        raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
-                         f"{analysis.n_modes}")
+    _check_n_modes(rotor, analysis, family_order)
     _check_tables_cover(rotor, analysis.speeds_rad_s, "analysis.speeds_rad_s")
     excitations, response, frf, torsional = _forced_response(doc, rotor, analysis)
     if response is not None:
