@@ -87,3 +87,90 @@ def test_n_modes_of_all_is_the_lateral_order(tmp_path):
     with pytest.raises(ModelError, match=rf"analysis.n_modes must be <= the rotor's {LATERAL} "
                        rf"modes; got {LATERAL + 1}"):
         load_model(_example(tmp_path, n_modes=LATERAL + 1))
+
+
+def _two_inertias_with_torque(tmp_path, response_speeds):
+    from tests.test_nd0_main_job import two_inertias
+
+    doc = two_inertias()
+    doc["harmonic_load"] = [{"station": 1, "direction": "torsion", "moment_n_m": 100.0,
+                             "order": 1}]
+    doc["response"] = {"speeds_rad_s": list(response_speeds), "refine": False}
+    return model_from_mapping(doc, path=tmp_path / "model.toml")
+
+
+@pytest.fixture(scope="module")
+def destabilized(tmp_path_factory):
+    """The two-inertia train's run, its family's curve 3 made to grow above 1000 rad/s.
+
+    The growth rate less its bound is set to ``1e-3 (Omega - 1000)`` [1/s]: linear in the
+    speed, so the interpolation between sweep speeds is exact and the unstable speeds are
+    known by hand: every response speed above 1000 rad/s up to the sweep's top (2000).
+    """
+    from dataclasses import replace
+
+    from bladeshaft.analysis import run
+
+    response_speeds = np.r_[np.linspace(10.0, 2000.0, 21), 1000.5, 2500.0]
+    result = run(_two_inertias_with_torque(tmp_path_factory.mktemp("unstable"),
+                                           response_speeds))
+    family = result.torsional_axial
+    sweep = family.sweep
+    assert not family.any_unstable  # stable as built
+    growth = np.array(sweep.growth_rate_1_s)
+    growth[:, 2] = sweep.growth_rate_tolerance_1_s[:, 2] + 1e-3 * (sweep.speed_rad_s - 1000.0)
+    family = replace(family, sweep=replace(sweep, growth_rate_1_s=growth))
+    return replace(result, torsional_axial=family), np.unique(response_speeds)
+
+
+def test_unstable_response_speeds_are_where_the_family_grows(destabilized):
+    result, speeds = destabilized
+    (r,) = result.torsional_axial_responses
+    np.testing.assert_array_equal(r.speed_rad_s, speeds)
+    expected = (speeds > 1000.0) & (speeds <= 2000.0)  # 2500: beyond the sweep, not judged
+    mask = result.torsional_axial.unstable_at(r.speed_rad_s)
+    np.testing.assert_array_equal(mask, expected)
+    assert mask[list(speeds).index(1000.5)]  # between sweep speeds: interpolated
+    # at the sweep's own speeds the mask is the sweep's
+    sweep = result.torsional_axial.sweep
+    np.testing.assert_array_equal(result.torsional_axial.unstable_at(sweep.speed_rad_s),
+                                  sweep.unstable.any(axis=1))
+
+
+def test_results_json_and_the_figure_flag_the_unstable_speeds(destabilized):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_rgba
+
+    from bladeshaft.outputs.torsional_axial_response import torsional_axial_response_summary
+    from bladeshaft.plot.figures import main_job_figures
+    from bladeshaft.styles import UNSTABLE_COLOUR
+
+    result, speeds = destabilized
+    (entry,) = torsional_axial_response_summary(result)
+    expected = speeds[(speeds > 1000.0) & (speeds <= 2000.0)]
+    assert entry["unstable_speeds_rad_s"] == list(expected)
+    figures = dict(main_job_figures(result))
+    ax = figures["torsional_axial_response_1x.png"]
+    panels = [a for a in ax.figure.axes if a.lines]  # not the rpm axis on top
+    assert len(panels) == 2  # twist, torque (span and coupling): no axial, no blades
+    for a in panels:
+        shades = [p for p in a.patches if p.get_facecolor()[:3] == to_rgba(UNSTABLE_COLOUR)[:3]]
+        assert len(shades) == 1  # one run of flagged speeds
+        x = np.array([shades[0].get_x(), shades[0].get_x() + shades[0].get_width()])
+        # from midway between 910.5 and 1000.5 to midway between 2000 and 2500
+        i = list(speeds).index(1000.5)
+        assert np.isclose(x.min(), 0.5 * (speeds[i - 1] + speeds[i]))
+        assert np.isclose(x.max(), 0.5 * (2000.0 + 2500.0))
+    plt.close("all")
+
+
+def test_a_stable_family_flags_no_response_speed(tmp_path):
+    from bladeshaft.analysis import run
+    from bladeshaft.outputs.torsional_axial_response import torsional_axial_response_summary
+
+    result = run(_two_inertias_with_torque(tmp_path, np.linspace(10.0, 2000.0, 5)))
+    (entry,) = torsional_axial_response_summary(result)
+    assert entry["unstable_speeds_rad_s"] == []

@@ -1037,6 +1037,31 @@ class TorsionalAxialResult:
         """A growth rate beyond its solve's error bound anywhere (every computed curve)."""
         return bool(self.sweep.unstable.any())
 
+    def unstable_at(self, speeds_rad_s) -> np.ndarray:
+        """Mask of the speeds [rad/s] where the family is unstable, from this sweep.
+
+        A speed is unstable where, on some computed curve, the growth rate less its
+        solve's error bound, interpolated linearly between the two sweep speeds around
+        it, is above 0 (at a sweep speed exactly :attr:`~bladeshaft.torsional_axial.
+        TorsionalAxialSweep.unstable`): there the steady-state forced response means
+        nothing (free vibration grows). Speeds outside the sweep's range, and unverified
+        points (NaN), are never flagged: not judged.
+        """
+        sweep = self.sweep
+        speeds = np.asarray(speeds_rad_s, dtype=float)
+        grid = sweep.speed_rad_s
+        excess = sweep.growth_rate_1_s - (0.0 if sweep.growth_rate_tolerance_1_s is None
+                                          else sweep.growth_rate_tolerance_1_s)
+        inside = (speeds >= grid[0]) & (speeds <= grid[-1])
+        out = np.zeros(speeds.shape, dtype=bool)
+        if grid.size == 1:
+            out[inside] = bool(np.any(excess[0] > 0))
+            return out
+        with np.errstate(invalid="ignore"):
+            for column in excess.T:
+                out |= inside & (np.interp(speeds, grid, column) > 0)
+        return out
+
     def at_crossing(self, crossing) -> tuple[float, float]:
         """``(damping_ratio, log_decrement)`` of a crossing's curve, interpolated linearly.
 

@@ -17,7 +17,11 @@ one entry per order (or fixed frequency). Convention ``x(t) = Re(X exp(i w t))``
 ``max_amplitude_m`` [K], the peak of the ND = 0 elastic displacement relative to the hub
 frame, the same on every blade), ``peak`` (the largest ``theta_z`` and ``w`` amplitude
 over the speeds and stations, with ``speed_rad_s`` and ``station``), ``relative_residual``
-[K] and ``verification`` (as ``response.json``'s: the numbers of a failed speed are null).
+[K], ``verification`` (as ``response.json``'s: the numbers of a failed speed are null) and
+``unstable_speeds_rad_s``: the speeds where the torsional/axial family of the same run is
+unstable (:meth:`bladeshaft.analysis.TorsionalAxialResult.unstable_at`: a steady state
+there means nothing, the free vibration grows), ``[]`` when it is stable at every one,
+null when the run has no such sweep.
 
 ``torsional_axial_response.csv``: one row per line and speed, the columns ``line,
 speed_rad_s, speed_rpm, frequency_hz``, then per station ``s`` ``w_<s>_amplitude_m,
@@ -38,7 +42,7 @@ from ..response.system import RESIDUAL_BOUND
 from ..units import rpm
 
 __all__ = ["torsional_axial_response_failures", "torsional_axial_response_summary",
-           "write_torsional_axial_response_table"]
+           "unstable_response_speeds", "write_torsional_axial_response_table"]
 
 
 def _floats(values) -> list:
@@ -61,7 +65,7 @@ def _peak(r, values: np.ndarray, ok: np.ndarray) -> dict | None:
             "station": int(r.stations[s])}
 
 
-def _entry(r, coupling_names) -> dict:
+def _entry(r, coupling_names, unstable=None) -> dict:
     ok = r.verified
     finite = r.relative_residual[np.isfinite(r.relative_residual)]
     failed = r.speed_rad_s[~ok]
@@ -91,7 +95,18 @@ def _entry(r, coupling_names) -> dict:
         "verification": {"max_relative_residual": float(finite.max()) if finite.size else None,
                          "residual_bound": RESIDUAL_BOUND, "verified": bool(ok.all()),
                          "failed_speeds_rad_s": _floats(failed)},
+        "unstable_speeds_rad_s": (None if unstable is None
+                                  else _floats(r.speed_rad_s[unstable])),
     }
+
+
+def unstable_response_speeds(result, response) -> np.ndarray | None:
+    """(K,) mask of ``response``'s speeds where the run's torsional/axial family is unstable.
+
+    As ``unstable_speeds_rad_s`` (module docstring); ``None`` without that family's sweep.
+    """
+    family = getattr(result, "torsional_axial", None)
+    return None if family is None else family.unstable_at(response.speed_rad_s)
 
 
 def _coupling_names(rotor) -> list[str]:
@@ -101,7 +116,8 @@ def _coupling_names(rotor) -> list[str]:
 def torsional_axial_response_summary(result) -> list[dict]:
     """``results.json``'s ``torsional_axial_response`` (module docstring)."""
     names = _coupling_names(result.spec.rotor)
-    return [_entry(r, names) for r in result.torsional_axial_responses]
+    return [_entry(r, names, unstable_response_speeds(result, r))
+            for r in result.torsional_axial_responses]
 
 
 def torsional_axial_response_failures(result) -> list[str]:

@@ -246,10 +246,12 @@ def main_job_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
 
 def _torsional_axial_response_figures(result: AnalysisResult) -> Iterator[tuple[str, Axes]]:
     """One amplitude-against-speed figure per line of the axial forces and torques."""
+    family = getattr(result, "torsional_axial", None)
     for name, r in zip(torsional_axial_response_names(result),
                        getattr(result, "torsional_axial_responses", ()), strict=True):
         yield name, torsional_axial_response_diagram(
-            r, operating_range_rad_s=result.spec.analysis.operating_range_rad_s)[0]
+            r, operating_range_rad_s=result.spec.analysis.operating_range_rad_s,
+            unstable=None if family is None else family.unstable_at(r.speed_rad_s))[0]
 
 
 def save_main_job_figures(result: AnalysisResult, out_dir, *,

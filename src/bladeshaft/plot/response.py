@@ -10,6 +10,7 @@ import numpy as np
 from ..styles import (
     CURVE_COLOURS,
     ENGINE_ORDER_COLOUR,
+    UNSTABLE_COLOUR,
     curve_style,
 )
 from ._common import (
@@ -440,8 +441,27 @@ def _loaded_stations(response) -> list[int]:
     return (chosen + extra)[:MAX_TORSIONAL_CURVES]
 
 
+def _unstable_spans(speed: np.ndarray, unstable: np.ndarray) -> list[tuple[float, float]]:
+    """Speed intervals to shade for the flagged speeds.
+
+    Each run of them, widened to the midpoints with its unflagged neighbours (a single
+    flagged speed gets a visible band).
+    """
+    spans = []
+    flagged = np.flatnonzero(unstable)
+    if not flagged.size:
+        return spans
+    breaks = np.flatnonzero(np.diff(flagged) > 1)
+    for lo, hi in zip(np.r_[flagged[0], flagged[breaks + 1]], np.r_[flagged[breaks],
+                                                                     flagged[-1]], strict=True):
+        a = speed[lo] if lo == 0 else 0.5 * (speed[lo - 1] + speed[lo])
+        b = speed[hi] if hi == speed.size - 1 else 0.5 * (speed[hi] + speed[hi + 1])
+        spans.append((float(a), float(b)))
+    return spans
+
+
 def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s=None,
-                                     title: str | None = None):
+                                     title: str | None = None, unstable=None):
     """Axial/torsional forced response against spin speed, one panel per quantity (log).
 
     The panels that have something to show: the twist amplitude ``|theta_z|`` [mrad] and
@@ -457,6 +477,10 @@ def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s
         One per panel drawn (a new figure when ``None``).
     operating_range_rad_s : (float, float), optional
         Shaded on every panel.
+    unstable : (K,) bool array, optional
+        The speeds where the rotor's torsional/axial family is unstable
+        (:meth:`bladeshaft.analysis.TorsionalAxialResult.unstable_at`), shaded in the
+        unstable colour on every panel: a steady state there means nothing.
 
     Returns
     -------
@@ -464,6 +488,8 @@ def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s
         The panels, top first.
     """
     stations = _loaded_stations(response)
+    spans = ([] if unstable is None
+             else _unstable_spans(response.speed_rad_s, np.asarray(unstable, dtype=bool)))
     speed = response.speed_rad_s
     panels = []
     if np.any(response.twist_rad != 0):
@@ -495,6 +521,10 @@ def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s
     ok = response.verified
     for a, (ylabel, curves) in zip(ax, panels, strict=True):
         entries = _range_entries(a, operating_range_rad_s)
+        shades = [a.axvspan(lo, hi, color=UNSTABLE_COLOUR, alpha=0.18, lw=0, zorder=0)
+                  for lo, hi in spans]
+        if shades:
+            entries.append((shades[0], "unstable: no steady state"))
         for c, (label, values) in enumerate(curves):
             colour, solid, _ = curve_style(c)
             shown = np.where(ok, values, np.nan)  # a failed solve shows no number
