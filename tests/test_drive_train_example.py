@@ -293,3 +293,38 @@ def test_torque_responses_say_what_the_readme_says(job):
     (t2,) = [r for r in doc["torsional_axial"]["resonances"]
              if r["line"] == "2x" and r["mode"] == 2]
     assert abs(x2["span_rpm"] / t2["speed_rpm"] - 1) < 1e-3
+
+
+def test_report_table_of_the_torque_responses(job, tmp_path):
+    """report.html's "Torsional/axial response peaks", rendered by headless Chromium (as
+    tests/deliverables does): each line's cells the maxima of results.json's arrays."""
+    from tests.deliverables.test_report import _dom
+
+    out, doc = job
+    dom = _dom(out / "report.html", tmp_path)
+    part = dom[dom.index("<h3>Torsional/axial response peaks</h3>"):]
+    table = part[:part.index("</table>")]
+    rows = [[re.sub(r"<[^>]+>", "", c).strip()
+             for c in re.findall(r"<t[hd][^>]*>(.*?)</t[hd]>", row, re.S)]
+            for row in re.findall(r"<tr[^>]*>(.*?)</tr>", table, re.S)]
+    assert rows[0][:3] == ["line", "loads", "largest twist [mrad]"]
+    assert rows[0][-1] == "unstable speeds [rad/s]"
+    entries = doc["torsional_axial_response"]
+    assert [r[0] for r in rows[1:]] == [e["line"] for e in entries]
+    for cells, e in zip(rows[1:], entries, strict=True):
+        speeds = np.array(e["speed_rad_s"])
+        twist = np.array(e["theta_z_amplitude_rad"], dtype=float)
+        k, s = np.unravel_index(np.nanargmax(twist), twist.shape)
+        assert cells[2:5] == [f"{twist[k, s] * 1e3:.4g}", str(e["stations"][s]),
+                              f"{speeds[k]:.1f}"]
+        torque = np.concatenate([np.array(e["span_torque_amplitude_n_m"], dtype=float),
+                                 np.array(e["coupling_torque_amplitude_n_m"], dtype=float)],
+                                axis=1)
+        k, j = np.unravel_index(np.nanargmax(torque), torque.shape)
+        where = (f"span {j} (stations {j}-{j + 1})" if j < len(e["stations"]) - 1
+                 else e["couplings"][j - len(e["stations"]) + 1])
+        assert cells[5:8] == [f"{torque[k, j]:.4g}", where, f"{speeds[k]:.1f}"]
+        tip = np.array(e["blades"][0]["tip_amplitude_m"], dtype=float)
+        k = int(np.nanargmax(tip))
+        assert cells[8:11] == [f"{tip[k] * 1e6:.4g}", "fan", f"{speeds[k]:.1f}"]
+        assert cells[11] == "none" and e["unstable_speeds_rad_s"] == []

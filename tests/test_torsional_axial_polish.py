@@ -174,3 +174,15 @@ def test_a_stable_family_flags_no_response_speed(tmp_path):
     result = run(_two_inertias_with_torque(tmp_path, np.linspace(10.0, 2000.0, 5)))
     (entry,) = torsional_axial_response_summary(result)
     assert entry["unstable_speeds_rad_s"] == []
+
+
+def test_the_report_counts_the_unstable_response_speeds(destabilized):
+    from bladeshaft.outputs.report import _torsional_axial_response_table
+
+    result, speeds = destabilized
+    html = _torsional_axial_response_table(result)
+    flagged = speeds[(speeds > 1000.0) & (speeds <= 2000.0)]
+    cells = re.findall(r"<td[^>]*>(.*?)</td>", html)
+    assert cells[0] == "1x" and cells[1] == "station 1: 100 N m torque"
+    assert cells[-1] == f"{flagged.size} ({flagged.min():.1f} to {flagged.max():.1f})"
+    assert cells[8:11] == ["", "", ""]  # rigid disks: no blades

@@ -641,8 +641,70 @@ def _torsional_axial_section(result: AnalysisResult) -> str:
            "<h3>Torsional/axial resonances</h3>",
            _table(("curve", "label", "line", "speed [rad/s]", "speed [rpm]", "frequency [Hz]",
                    "in operating range"), rows, text_columns=(0, 1, 2))
-           if rows else "<p>No crossing of an engine-order or fixed-frequency line.</p>"]
+           if rows else "<p>No crossing of an engine-order or fixed-frequency line.</p>",
+           _torsional_axial_response_table(result)]
     return "\n".join(out)
+
+
+def _torsional_axial_response_table(result: AnalysisResult) -> str:
+    """The report's table of the axial forces' and torques' response peaks.
+
+    Per line: its largest twist, shaft or coupling torque and ND = 0 blade tip amplitude,
+    each with where and at which speed, and its unstable speeds. As the lateral
+    response's peaks table; speeds whose solve failed its bound are left out (as in
+    ``results.json``); empty without such loads.
+    """
+    responses = getattr(result, "torsional_axial_responses", ())
+    if not responses:
+        return ""
+    family = result.torsional_axial
+    couplings = [c.label for c in result.spec.rotor.torsional_couplings]
+    rows = []
+    for r in responses:
+        ok = r.verified[:, None]
+        loads = "; ".join(
+            f"station {ld.station}: " + " and ".join(
+                p for p in (f"{ld.axial_force_n:g} N axial" if ld.axial_force_n else "",
+                            f"{ld.torque_n_m:g} N m torque" if ld.torque_n_m else "") if p)
+            for ld in r.loads)
+        twist = np.where(ok, np.abs(r.twist_rad), 0.0)
+        k, s = np.unravel_index(int(np.argmax(twist)), twist.shape)
+        # amplitudes over orders of magnitude: four significant digits, not fixed decimals
+        cells = [r.line, loads, _g(twist[k, s] * 1e3), str(int(r.stations[s])),
+                 _speed(r.speed_rad_s[k])]
+        # the shaft's spans and the couplings side by side: the largest torque anywhere
+        torque = np.where(ok, np.abs(np.concatenate([r.span_torque_n_m,
+                                                     r.coupling_torque_n_m], axis=1)), 0.0)
+        where = ([f"span {j} (stations {j}-{j + 1})" for j in range(r.span_torque_n_m.shape[1])]
+                 + couplings)
+        if torque.size and torque.max() > 0:
+            k, j = np.unravel_index(int(np.argmax(torque)), torque.shape)
+            cells += [_g(torque[k, j]), where[j], _speed(r.speed_rad_s[k])]
+        else:
+            cells += ["", "", ""]
+        tips = [(np.where(r.verified, b.tip_amplitude_m, 0.0), b.name) for b in r.blades]
+        if tips:
+            amplitude, name = max(tips, key=lambda t: float(t[0].max()))
+            k = int(np.argmax(amplitude))
+            cells += [_g(amplitude[k] * _UM), name, _speed(r.speed_rad_s[k])]
+        else:
+            cells += ["", "", ""]
+        unstable = r.speed_rad_s[family.unstable_at(r.speed_rad_s)] if family else np.zeros(0)
+        cells.append("none" if not unstable.size else
+                     f"{unstable.size} ({_speed(unstable.min())} to {_speed(unstable.max())})")
+        rows.append(cells)
+    return ("<h3>Torsional/axial response peaks</h3><p>Per line of the axial forces and "
+            "torques: the largest twist amplitude over the stations, the largest torque in "
+            "a shaft span or a torsional coupling, and the largest ND = 0 blade tip "
+            "amplitude (relative to the hub, the same on every blade), each with where and "
+            "the speed; and the response speeds where the family is unstable (no steady "
+            "state there). Figures <code>torsional_axial_response_&lt;line&gt;.png</code>; "
+            "data <code>torsional_axial_response.csv</code>.</p>" + _table(
+                ("line", "loads", "largest twist [mrad]", "station", "speed [rad/s]",
+                 "largest torque [N m]", "where", "speed [rad/s]",
+                 "largest ND 0 blade tip [µm]", "disk", "speed [rad/s]",
+                 "unstable speeds [rad/s]"),
+                rows, text_columns=(0, 1, 6, 9, 11)))
 
 
 def _torsional_axial_page(result: AnalysisResult, document: dict, *, figures, warnings,
