@@ -240,11 +240,9 @@ def test_torque_responses_against_a_direct_solve(job, line):
     cp = SPEC["torsional_coupling"][0]
     speeds = np.array(entry["speed_rad_s"])
     rpm_ = np.array(entry["speed_rpm"])
-    # a speed in the operating range, the top, and the largest span torque's
     span_written = np.array(entry["span_torque_amplitude_n_m"], dtype=float)
-    picks = {int(np.argmin(np.abs(rpm_ - 3600.0))), speeds.size - 1,
-             int(np.argmax(span_written.max(axis=1)))}
-    for k in sorted(picks):
+    assert rpm_[0] == 300.0 and rpm_[-1] == 4500.0
+    for k in range(speeds.size):  # every speed written, the refined ones at the peaks too
         speed = speeds[k]
         w = (2 * np.pi * tables[0]["frequency_hz"] if "frequency_hz" in tables[0]
              else tables[0]["order"] * speed)
