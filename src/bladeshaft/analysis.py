@@ -1037,6 +1037,31 @@ class TorsionalAxialResult:
         """A growth rate beyond its solve's error bound anywhere (every computed curve)."""
         return bool(self.sweep.unstable.any())
 
+    def unstable_at(self, speeds_rad_s) -> np.ndarray:
+        """Mask of the speeds [rad/s] where the family is unstable, from this sweep.
+
+        A speed is unstable where, on some computed curve, the growth rate less its
+        solve's error bound, interpolated linearly between the two sweep speeds around
+        it, is above 0 (at a sweep speed exactly :attr:`~bladeshaft.torsional_axial.
+        TorsionalAxialSweep.unstable`): there the steady-state forced response means
+        nothing (free vibration grows). Speeds outside the sweep's range, and unverified
+        points (NaN), are never flagged: not judged.
+        """
+        sweep = self.sweep
+        speeds = np.asarray(speeds_rad_s, dtype=float)
+        grid = sweep.speed_rad_s
+        excess = sweep.growth_rate_1_s - (0.0 if sweep.growth_rate_tolerance_1_s is None
+                                          else sweep.growth_rate_tolerance_1_s)
+        inside = (speeds >= grid[0]) & (speeds <= grid[-1])
+        out = np.zeros(speeds.shape, dtype=bool)
+        if grid.size == 1:
+            out[inside] = bool(np.any(excess[0] > 0))
+            return out
+        with np.errstate(invalid="ignore"):
+            for column in excess.T:
+                out |= inside & (np.interp(speeds, grid, column) > 0)
+        return out
+
     def at_crossing(self, crossing) -> tuple[float, float]:
         """``(damping_ratio, log_decrement)`` of a crossing's curve, interpolated linearly.
 
@@ -1135,9 +1160,36 @@ def torsional_axial_summary_lines(spec) -> list[str]:
                  + ", fixed frequencies "
                  + (", ".join(f"{f:g}" for f in fixed) + " Hz" if fixed else "none")
                  + "; critical speeds on the 1x line")
+    lines += _torsional_axial_load_lines(spec)
     if motion == "torsional_axial":
         lines.append("lateral family: not solved (motion = 'torsional_axial'); give motion = "
                      "'all' for both families")
+    return lines
+
+
+def _torsional_axial_load_lines(spec) -> list[str]:
+    """``bladeshaft check``'s lines of the axial forces and torques.
+
+    One line per load (its line, station, amplitude with its unit, phase), then the speeds
+    their response is solved at (:func:`torsional_axial_response_step`).
+    """
+    groups = getattr(spec, "torsional_axial_loads", ())
+    lines = []
+    number = 0
+    for group in groups:
+        for load in group:
+            number += 1
+            parts = [p for p in (f"axial force {load.axial_force_n:.4g} N"
+                                 if load.axial_force_n else "",
+                                 f"torque {load.torque_n_m:.4g} N m" if load.torque_n_m else "")
+                     if p]
+            lines.append(f"torsional/axial load {number}: {load.line} line, station "
+                         f"{load.station}, {' and '.join(parts)}, phase {load.phase_rad:g} rad")
+    if groups:
+        speeds = np.unique(spec.torsional_axial_speeds_rad_s)
+        lines.append(f"torsional/axial response: {len(groups)} line(s) at {speeds.size} speeds "
+                     f"from {speeds[0]:g} to {speeds[-1]:g} rad/s"
+                     + (", every peak refined" if spec.torsional_axial_refine else ""))
     return lines
 
 
