@@ -392,3 +392,20 @@ def test_the_peak_zoom_of_an_undamped_train_stays_finite():
     near = np.abs(fine.speed_rad_s / omega_n - 1) < 0.2
     top = np.flatnonzero(near)[np.argmax(np.abs(fine.twist_rad[near, 1]))]
     np.testing.assert_allclose(fine.speed_rad_s[top], omega_n, rtol=1e-6)
+
+
+def test_a_static_load_on_a_train_free_in_twist():
+    """An engine order at rest is a static load: on a train free in twist a net torque has
+    no steady state (refused by name, not a round-off twist of 1e10 rad marked verified);
+    a self-equilibrated pair twists the span by T / k, the train's mean twist zero."""
+    rotor, i1, i2, k, _ = two_inertias()
+    net = TorsionalAxialLoad(1, torque_n_m=100.0, order=2)
+    with pytest.raises(SolverError, match=r"static \(0 Hz\) and has a net torque"):
+        torsional_axial_response(rotor, net, [0.0, 50.0])
+    pair = (TorsionalAxialLoad(0, torque_n_m=-100.0, order=2),
+            TorsionalAxialLoad(1, torque_n_m=100.0, order=2))
+    out = torsional_axial_response(rotor, pair, [0.0, 50.0])
+    theta = out.twist_rad[0]
+    np.testing.assert_allclose(theta[1] - theta[0], 100.0 / k, rtol=1e-12)
+    assert abs(i1 * theta[0] + i2 * theta[1]) < 1e-12 * i2 * abs(theta[1])
+    assert out.relative_residual[0] < 1e-14

@@ -286,6 +286,32 @@ def _relative_residual(dyn: np.ndarray, force: np.ndarray, x: np.ndarray) -> flo
     return float(r / scale) if np.isfinite(r) else float("inf")
 
 
+def _static_on_free_rotor(mats, speed: float, force: np.ndarray, line: str):
+    """A static (0 Hz) load on a rotor free in twist or axial translation.
+
+    ``K`` is singular on the rigid-body modes ``R``: a load with a net torque or thrust
+    (``R^T F`` not 0) accelerates the rotor without bound and has no steady state (refused
+    by name; round-off would otherwise give a huge, "verified" twist); a self-equilibrated
+    one deforms it, up to a rigid-body motion, taken as the one with no net mass-weighted
+    rigid-body component (``R^T M X = 0``).
+    """
+    rigid = mats.rigid_body_modes
+    net = np.abs(rigid.T @ force)
+    scale = np.linalg.norm(force) * np.linalg.norm(rigid, axis=0)
+    if np.any(net > 1e-9 * scale):
+        raise SolverError(f"at {speed:g} rad/s the {line} load is static (0 Hz) and has a "
+                          "net torque or thrust on a rotor free in twist or axial "
+                          "translation (a rigid-body mode: nothing carries a steady load, "
+                          "there is no steady state); start the response speeds above 0 or "
+                          "restrain the rotor (a bearing's torsional_stiffness_n_m_rad or "
+                          "kzz)")
+    stiffness = mats.stiffness.astype(complex)
+    x = np.linalg.lstsq(stiffness, force, rcond=None)[0]
+    mr = mats.mass @ rigid
+    x = x - rigid @ np.linalg.solve(rigid.T @ mr, mr.T @ x)
+    return x, _relative_residual(stiffness, force, x)
+
+
 def _solve_one(mats, speed: float, w: float, force: np.ndarray, line: str):
     """``(X, relative residual)`` of ``(K + i w C - w^2 M) X = F`` at one speed."""
     with np.errstate(over="ignore", invalid="ignore"):
@@ -294,15 +320,12 @@ def _solve_one(mats, speed: float, w: float, force: np.ndarray, line: str):
         raise ModelError(f"at {speed:g} rad/s the excitation frequency {w:g} rad/s ({line}) "
                          "puts the dynamic stiffness beyond floating-point range: an "
                          "impossible order or frequency_hz")
+    rigid = mats.rigid_body_modes
+    if w == 0.0 and rigid is not None and rigid.shape[1]:
+        return _static_on_free_rotor(mats, speed, force, line)
     try:
         x = np.linalg.solve(dyn, force)
     except np.linalg.LinAlgError:  # LAPACK met an exactly zero pivot
-        if w == 0.0:  # an engine order at rest: a static load on a free twist/translation
-            raise SolverError(f"at {speed:g} rad/s the {line} load is static (0 Hz) and the "
-                              "rotor is free in twist or axial translation there (a rigid-"
-                              "body mode, no restraint to carry a steady torque or thrust): "
-                              "start the response speeds above 0 or restrain the rotor "
-                              "(a torsional_stiffness_n_m_rad or kzz)") from None
         raise SolverError(f"the torsional/axial dynamic stiffness is singular at {speed:g} "
                           f"rad/s, excitation frequency {w:g} rad/s ({line}): an undamped "
                           "natural frequency exactly there; give the rotor damping or move "
