@@ -28,7 +28,13 @@ import scipy.sparse.linalg as spla
 
 from ._validate import as_array, as_float, as_int, as_strips
 from .errors import ModelError
-from .integrals import DiskIntegrals, disk_integrals, mass_form, strip_integral
+from .integrals import (
+    DiskIntegrals,
+    checked_point_mass_matrix,
+    disk_integrals,
+    mass_form,
+    strip_integral,
+)
 from .symmetry import pair_rotation, sector_permutation, sector_shift
 
 __all__ = ["HUB_DOFS", "BladedDisk", "coordinate_names", "MAX_CYCLIC_TOLERANCE"]
@@ -254,18 +260,7 @@ class BladedDisk:
     def _checked_mass_matrix(self, n_points: int) -> sp.csr_array | None:
         if self.mass_matrix is None:
             return None
-        try:
-            mm = sp.csr_array(self.mass_matrix, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise ModelError(f"disk.mass_matrix must be a sparse matrix; {exc}") from None
-        if mm.shape != (n_points, n_points):
-            raise ModelError(f"disk.mass_matrix must have shape {n_points}x{n_points} "
-                             f"(one row per point); got {mm.shape}")
-        if not np.all(np.isfinite(mm.data)):
-            raise ModelError("disk.mass_matrix must be finite")
-        asym = abs(mm - mm.T).max() if mm.nnz else 0.0
-        if asym > 1e-9 * abs(mm).max():
-            raise ModelError("disk.mass_matrix must be symmetric")
+        mm = checked_point_mass_matrix(self.mass_matrix, n_points, name="disk.mass_matrix")
         if mm.sum() <= 0:
             raise ModelError("disk.mass_matrix must have a positive total mass")
         if not self.mass_matrix_checked:

@@ -40,7 +40,7 @@ import scipy.sparse as sp
 
 from ._validate import as_array, readonly
 from .errors import ModelError
-from .integrals import mass_form
+from .integrals import checked_point_mass_matrix, mass_form
 
 __all__ = ["ND0_HUB_DOFS", "ZeroNodalDiameterModes", "nd0_integrals"]
 
@@ -140,18 +140,7 @@ def _checked_mass_matrix(value, p: int, total: float) -> sp.csr_array:
     Sparse, ``P x P``, finite, symmetric, and of the lumped masses' total (both describe
     the same disk).
     """
-    try:
-        mm = sp.csr_array(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ModelError(f"nd0.mass_matrix must be a sparse matrix; {exc}") from None
-    if mm.shape != (p, p):
-        raise ModelError(f"nd0.mass_matrix must have shape {p}x{p} (one row per point); got "
-                         f"{mm.shape}")
-    if not np.all(np.isfinite(mm.data)):
-        raise ModelError("nd0.mass_matrix must be finite")
-    scale = abs(mm).max() if mm.nnz else 0.0
-    if mm.nnz and abs(mm - mm.T).max() > 1e-9 * scale:
-        raise ModelError("nd0.mass_matrix must be symmetric")
+    mm = checked_point_mass_matrix(value, p, name="nd0.mass_matrix")
     if not abs(float(mm.sum()) - total) <= 1e-9 * max(total, 1e-300):
         raise ModelError(f"nd0.mass_matrix weighs {float(mm.sum()):.9g} kg, the point masses "
                          f"(nd0.mass) {total:.9g} kg: they must describe the same disk")

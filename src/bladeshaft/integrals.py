@@ -74,6 +74,26 @@ class DiskIntegrals:
         })
 
 
+def checked_point_mass_matrix(value, n_points: int, *, name: str) -> sp.csr_array:
+    """A disk's consistent scalar mass matrix [kg], checked.
+
+    Sparse, ``P x P``, finite, symmetric (to 1e-9 of its largest entry); ``name`` is its
+    field in the messages.
+    """
+    try:
+        mm = sp.csr_array(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ModelError(f"{name} must be a sparse matrix; {exc}") from None
+    if mm.shape != (n_points, n_points):
+        raise ModelError(f"{name} must have shape {n_points}x{n_points} (one row per "
+                         f"point); got {mm.shape}")
+    if not np.all(np.isfinite(mm.data)):
+        raise ModelError(f"{name} must be finite")
+    if mm.nnz and abs(mm - mm.T).max() > 1e-9 * abs(mm).max():
+        raise ModelError(f"{name} must be symmetric")
+    return mm
+
+
 def mass_form(mass_operator: sp.csr_array, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``sum_pq M_pq a_p . b_q`` for point fields ``a`` (P, 3, n) and ``b`` (P, 3, m)."""
     p, d, m = b.shape

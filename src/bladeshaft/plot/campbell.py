@@ -169,15 +169,7 @@ def campbell_diagram(
         entries.append((_proxy(color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6),
                         "engine orders kΩ (kEO)" if engine_order_lines is None else
                         "engine orders k r Ω of each shaft (shaft kEO)"))
-    # outside the operating range the crossings are many (high orders over the lowest
-    # modes at low speed) and matter less: small and grey, so those inside stand out
-    for group, inside, name in resonance_groups(resonances, top, operating_range_rad_s):
-        size, colour = (5, "k") if inside else (3, "0.55")
-        if group:
-            ax.plot([r.speed_rad_s for r in group], [r.frequency_hz for r in group],
-                    ls="none", marker="o", ms=size, mfc="none", mec=colour)
-            entries.append((_proxy(ls="none", marker="o", ms=size, mfc="none", mec=colour),
-                            name))
+    _mark_resonances(ax, entries, resonances, top, operating_range_rad_s)
     if critical_speeds:
         if engine_order_lines is None and 1 not in engine_orders:
             ax.plot(speed, speed / (2 * np.pi), color=ENGINE_ORDER_COLOUR, lw=0.6, alpha=0.6)
@@ -651,13 +643,7 @@ def torsional_axial_campbell_diagram(
                 lw=_CURVE_LW + 2.5, alpha=0.45, solid_capstyle="round")
         entries.append((_proxy(color=UNSTABLE_COLOUR, lw=4, alpha=0.45),
                         "unstable (growth rate > 0)"))
-    for group, inside, name in resonance_groups(resonances, top, operating_range_rad_s):
-        size, colour = (5, "k") if inside else (3, "0.55")
-        if group:
-            ax.plot([r.speed_rad_s for r in group], [r.frequency_hz for r in group],
-                    ls="none", marker="o", ms=size, mfc="none", mec=colour)
-            entries.append((_proxy(ls="none", marker="o", ms=size, mfc="none", mec=colour),
-                            name))
+    _mark_resonances(ax, entries, resonances, top, operating_range_rad_s)
     # the crossings that matter most first: the critical speeds and the fixed lines
     noted = sorted((r for r in resonances if r.frequency_hz <= top),
                    key=lambda r: (r.order not in (None, 1), r.speed_rad_s))
@@ -678,3 +664,18 @@ def torsional_axial_campbell_diagram(
                is not None else "Campbell diagram: torsional/axial family")
     return _finish(ax, entries, xlabel="spin speed Ω [rad/s]",
                    ylabel="natural frequency [Hz] (fixed frame)", title=title or default)
+
+
+def _mark_resonances(ax, entries: list, resonances, top: float, operating_range_rad_s) -> None:
+    """Circle the crossings below ``top`` [Hz], one legend entry per group.
+
+    Outside the operating range the crossings are many (high orders over the lowest modes
+    at low speed) and matter less: small and grey, so those inside stand out.
+    """
+    for group, inside, name in resonance_groups(resonances, top, operating_range_rad_s):
+        size, colour = (5, "k") if inside else (3, "0.55")
+        if group:
+            ax.plot([r.speed_rad_s for r in group], [r.frequency_hz for r in group],
+                    ls="none", marker="o", ms=size, mfc="none", mec=colour)
+            entries.append((_proxy(ls="none", marker="o", ms=size, mfc="none", mec=colour),
+                            name))
