@@ -102,7 +102,8 @@ def test_other_motions_refuse_what_they_cannot_do():
     rotor = ross_rotor()
     with pytest.raises(ModelError, match="motion must be one of"):
         campbell(rotor, [0.0, 100.0], motion="torsion")
-    with pytest.raises(ModelError, match="solved densely"):
-        campbell(rotor, [0.0, 100.0], motion="torsional_axial", solver="band", n_modes=3)
+    # the band is tests/test_torsional_axial_band.py's; a frequency bound is its alone
+    with pytest.raises(ModelError, match="max_frequency_hz is the band of solver = 'band'"):
+        campbell(rotor, [0.0, 100.0], motion="torsional_axial", max_frequency_hz=300.0)
     with pytest.raises(ModelError, match="takes coriolis and centrifugal_stiffening"):
         campbell(rotor, [0.0, 100.0], motion="all", stiffening_source="strips")

@@ -403,11 +403,13 @@ def campbell(
         the ND = 1 pairs, this :class:`Sweep`, unchanged); ``"torsional_axial"`` (every
         station's ``w, theta_z`` and the flexible disks' ND = 0 modes:
         :func:`bladeshaft.torsional_axial.torsional_axial_campbell`, a
-        :class:`~bladeshaft.torsional_axial.TorsionalAxialSweep`, dense solves, ``n_modes``
-        the lowest curves; only ``coriolis`` and ``centrifugal_stiffening`` of the
-        assembly options apply); ``"all"``: both, as :class:`CampbellFamilies`. The
-        families decouple exactly for an axisymmetric shaft without axial force or torque
-        and tuned (cyclic) disks (theory note, section 12), so each is solved on its own.
+        :class:`~bladeshaft.torsional_axial.TorsionalAxialSweep`: dense solves, ``n_modes``
+        the lowest curves, except with ``solver="band"``: the band of ``n_modes`` or
+        ``max_frequency_hz``, sparse (:mod:`bladeshaft.torsional_axial_band`); only
+        ``coriolis`` and ``centrifugal_stiffening`` of the assembly options apply);
+        ``"all"``: both, as :class:`CampbellFamilies`. The families decouple exactly for
+        an axisymmetric shaft without axial force or torque and tuned (cyclic) disks
+        (theory note, section 12), so each is solved on its own.
     **assembly_options
         ``frame``, ``coriolis``, ``centrifugal_stiffening``, ``stiffening_source`` of
         :func:`bladeshaft.assembly.assemble`.
@@ -513,22 +515,28 @@ def _other_motions(rotor, speeds_rad_s, motion, *, n_modes, max_frequency_hz, so
     if isinstance(rotor, CoupledRotor):
         raise ModelError("motion = 'torsional_axial' or 'all' is for a Rotor of one shaft; "
                          "a CoupledRotor's axial and torsional motion is not built yet")
-    if solver == "band" or max_frequency_hz is not None:
-        raise ModelError("the torsional/axial family is solved densely: give solver = "
-                         "'dense' or 'auto' and no max_frequency_hz (n_modes keeps the "
-                         "lowest curves)")
+    if solver != "band" and max_frequency_hz is not None:
+        raise ModelError("the torsional/axial family's max_frequency_hz is the band of "
+                         "solver = 'band'; the dense solver ('dense' or 'auto') solves every "
+                         "mode (n_modes keeps the lowest curves)")
     unknown = sorted(set(assembly_options) - {"coriolis", "centrifugal_stiffening", "frame"})
     if unknown:
         raise ModelError(f"campbell(motion={motion!r}): the torsional/axial family takes "
                          f"coriolis and centrifugal_stiffening; got {unknown}")
-    family = torsional_axial_campbell(
-        rotor, speeds_rad_s, coriolis=assembly_options.get("coriolis", True),
-        stiffening=assembly_options.get("centrifugal_stiffening", True))
-    if n_modes is not None:
-        family = family.lowest(as_int(n_modes, name="n_modes", minimum=1))
+    options = {"coriolis": assembly_options.get("coriolis", True),
+               "stiffening": assembly_options.get("centrifugal_stiffening", True)}
+    if solver == "band":  # the band's modes only, sparse (torsional_axial_band)
+        family = torsional_axial_campbell(rotor, speeds_rad_s, solver="band",
+                                          n_modes=n_modes, max_frequency_hz=max_frequency_hz,
+                                          progress=progress, **options)
+    else:
+        family = torsional_axial_campbell(rotor, speeds_rad_s, **options)
+        if n_modes is not None:
+            family = family.lowest(as_int(n_modes, name="n_modes", minimum=1))
     if motion == "torsional_axial":
         return family
-    lateral = campbell(rotor, speeds_rad_s, n_modes=n_modes, solver=solver, progress=progress,
+    lateral = campbell(rotor, speeds_rad_s, n_modes=n_modes, max_frequency_hz=max_frequency_hz,
+                       solver=solver, progress=progress,
                        bearing_frequency=bearing_frequency, whirl_rtol=whirl_rtol,
                        **assembly_options)
     return CampbellFamilies(lateral, family)

@@ -44,10 +44,12 @@ from .model import MountedDisk, Rotor
 from .model.support import Shaft
 from .shaft import AXIAL_TORSION_DOFS, shaft_axial_torsion
 
-__all__ = ["MIXED_RATIO", "TorsionalAxialModes", "TorsionalAxialResonance",
-           "TorsionalAxialSweep", "assemble_torsional_axial", "energy_shares", "mode_labels",
+__all__ = ["MIXED_RATIO", "TORSIONAL_AXIAL_SOLVERS", "TorsionalAxialModes",
+           "TorsionalAxialResonance", "TorsionalAxialSweep", "assemble_torsional_axial",
+           "energy_shares", "mode_labels",
            "torsional_axial_campbell", "torsional_axial_coordinate_names",
-           "torsional_axial_modes", "torsional_axial_resonances"]
+           "torsional_axial_modes", "torsional_axial_polynomial",
+           "torsional_axial_resonances"]
 
 _RIGID_BODY_TOLERANCE = 1e-9  # as assembly.RIGID_BODY_TOLERANCE, relative to the term's size
 
@@ -61,8 +63,8 @@ def _disk_prefix(index: int, disk: MountedDisk) -> str:
     return disk.name or f"disk{index}"
 
 
-def _full_matrices(rotor: Rotor, speed: float, coriolis: bool, stiffening: bool):
-    """``(M, C, K, names)`` on every station (clamped ones included), then the ND = 0 modes."""
+def _flexible_disks(rotor: Rotor) -> list[tuple[int, MountedDisk]]:
+    """The rotor's flexible disks ``(index, disk)``, the family's model checked by name."""
     if isinstance(rotor.shaft, Shaft):
         raise ModelError("torsional/axial motion needs a shaft of beam elements (BeamShaft or "
                          "ElementShaft); the one-station support Shaft has no axial or "
@@ -74,11 +76,23 @@ def _full_matrices(rotor: Rotor, speed: float, coriolis: bool, stiffening: bool)
                              "needs its ND = 0 modes: give MountedDisk(..., nd0=...) "
                              "(bladeshaft.truss.hub_fixed_nd0_modes), or the disk as a "
                              "RigidDisk (its mass and polar inertia)")
-    shaft = shaft_axial_torsion(rotor.shaft)
-    ns = 2 * rotor.n_stations
+    return flexible
+
+
+def _all_names(rotor: Rotor, flexible) -> list[str]:
+    """Every station's ``w, theta_z`` (clamped ones too), then each flexible disk's modes."""
     names = list(torsional_axial_coordinate_names(rotor.n_stations))
     for i, d in flexible:
         names += [f"{_disk_prefix(i, d)}.q0_{n + 1}" for n in range(d.nd0.n_modes)]
+    return names
+
+
+def _full_matrices(rotor: Rotor, speed: float, coriolis: bool, stiffening: bool):
+    """``(M, C, K, names)`` on every station (clamped ones included), then the ND = 0 modes."""
+    flexible = _flexible_disks(rotor)
+    shaft = shaft_axial_torsion(rotor.shaft)
+    ns = 2 * rotor.n_stations
+    names = _all_names(rotor, flexible)
     size = len(names)
     mass, damping, stiffness = (np.zeros((size, size)) for _ in range(3))
     mass[:ns, :ns] = shaft.mass.toarray()
@@ -136,7 +150,7 @@ def _rigid_body_modes(keep: np.ndarray, n_stations: int,
     spin softening cancels, theory note section 12; the solver needs ``K N = 0`` only.)
     """
     modes = []
-    scale_k = max(float(np.abs(stiffness).max()), 1.0)
+    scale_k = max(float(abs(stiffness).max()), 1.0)  # dense, or the band path's sparse K
     for offset in (0, 1):
         r = np.zeros(keep.size)
         r[offset:2 * n_stations:2] = 1.0
@@ -184,21 +198,79 @@ def assemble_torsional_axial(rotor: Rotor, speed_rad_s: float = 0.0, *, coriolis
     speed = as_float(speed_rad_s, name="speed_rad_s")
     mass, damping, stiffness, names = _full_matrices(
         rotor, speed, as_bool(coriolis, name="coriolis"), as_bool(stiffening, name="stiffening"))
+    keep, kept = _kept(rotor, names)
+    index = np.ix_(keep, keep)
+    m, c, k = mass[index], damping[index], stiffness[index]
+    _check_mass(kept, np.diag(m))
+    return Matrices(m, c, k, speed, "fixed", kept, _rigid_body_modes(keep, rotor.n_stations, k))
+
+
+def _kept(rotor: Rotor, names) -> tuple[np.ndarray, tuple[str, ...]]:
+    """The coordinates that are not clamped (a mask of ``names``) and their names."""
     keep = np.ones(len(names), dtype=bool)
     for s in rotor.clamped_stations:
         keep[2 * s:2 * s + 2] = False
     if not keep[:2 * rotor.n_stations].any() and len(names) == 2 * rotor.n_stations:
         raise ModelError("the rotor has no axial or torsional degrees of freedom: every "
                          "station is clamped")
-    index = np.ix_(keep, keep)
-    m, c, k = mass[index], damping[index], stiffness[index]
-    kept = tuple(n for n, x in zip(names, keep, strict=True) if x)
-    massless = [kept[i] for i in np.flatnonzero(np.diag(m) <= 0.0)]
+    return keep, tuple(n for n, x in zip(names, keep, strict=True) if x)
+
+
+def _check_mass(kept: tuple[str, ...], diagonal: np.ndarray) -> None:
+    massless = [kept[i] for i in np.flatnonzero(diagonal <= 0.0)]
     if massless:
         raise ModelError(f"torsional/axial coordinate(s) {massless[:4]} carry no mass (a "
                          "massless shaft or station); give the shaft a density or the station "
                          "a RigidDisk")
-    return Matrices(m, c, k, speed, "fixed", kept, _rigid_body_modes(keep, rotor.n_stations, k))
+
+
+def torsional_axial_polynomial(rotor: Rotor, *, coriolis: bool = True,
+                               stiffening: bool = True):
+    """The sparse coefficients of the axial/torsional coordinates over spin speed.
+
+    ``M``, ``C(Omega) = C0 + Omega C1 + Omega^2 C2``, ``K(Omega) = K0 + Omega^2 K2``
+    (:mod:`bladeshaft.torsional_axial_band`): the matrices of
+    :func:`assemble_torsional_axial` at every speed, to round-off, in time and memory
+    linear in the order.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    coriolis, stiffening : bool
+        As :func:`assemble_torsional_axial`.
+
+    Returns
+    -------
+    bladeshaft.torsional_axial_band.TorsionalAxialPolynomial
+        On the coordinates of :func:`assemble_torsional_axial`, its rigid-body modes too.
+
+    Raises
+    ------
+    ModelError
+        As :func:`assemble_torsional_axial`.
+    """
+    import scipy.sparse as sp
+
+    from .torsional_axial_band import TorsionalAxialPolynomial, sparse_coefficients
+
+    flexible = _flexible_disks(rotor)
+    mass, damping, stiffness = sparse_coefficients(
+        rotor, flexible, as_bool(coriolis, name="coriolis"),
+        as_bool(stiffening, name="stiffening"))
+    keep, kept = _kept(rotor, _all_names(rotor, flexible))
+    pick = np.flatnonzero(keep)
+
+    def cut(a):
+        a = sp.csr_array(a)
+        a.sum_duplicates()
+        return sp.csr_array(a[pick][:, pick])
+
+    mass = cut(mass)
+    _check_mass(kept, mass.diagonal())
+    k0 = cut(stiffness[0])
+    return TorsionalAxialPolynomial(
+        mass=mass, damping=tuple(cut(c) for c in damping), stiffness=(k0, cut(stiffness[1])),
+        coordinates=kept, rigid_body_modes=_rigid_body_modes(keep, rotor.n_stations, k0))
 
 
 @dataclass(frozen=True, eq=False)
@@ -355,6 +427,11 @@ class TorsionalAxialSweep:
         Each mode's kinetic-energy share per group.
     residual : (K, n) array
         Backward error of each eigenpair.
+    count_method : (K,) str array, optional
+        How the number of modes was confirmed at each speed, one of
+        :data:`bladeshaft.solve.band.COUNT_METHODS`; ``None`` (a dense sweep): every mode
+        solved. A band sweep (``solver="band"``) is NaN at the points outside its band
+        (frequency, growth rate, shares, residual), as a lateral band sweep.
     """
 
     speed_rad_s: np.ndarray
@@ -366,10 +443,13 @@ class TorsionalAxialSweep:
     groups: tuple[str, ...]
     shares: np.ndarray
     residual: np.ndarray
+    count_method: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         freeze(self, "speed_rad_s", "frequency_hz", "growth_rate_1_s", "vectors", "mass",
                "shares", "residual")
+        if self.count_method is not None:
+            freeze(self, "count_method")
 
     @property
     def n_modes(self) -> int:
@@ -383,9 +463,14 @@ class TorsionalAxialSweep:
 
     @property
     def curve_labels(self) -> list[str]:
-        """One label per curve: the one it has at most of its speeds (first on a tie)."""
+        """One label per curve: the one it has at most of its speeds (first on a tie).
+
+        Of the speeds where the curve is solved (a band sweep's NaN points have none).
+        """
         out = []
-        for column in self.label.T:
+        solved = np.isfinite(self.frequency_hz)
+        for column, here in zip(self.label.T, solved.T, strict=True):
+            column = column[here] if here.any() else column
             values, counts = np.unique(column, return_counts=True)
             best = counts.max()
             out.append(str(next(v for v in column if counts[values == v][0] == best)))
@@ -399,12 +484,40 @@ class TorsionalAxialSweep:
         return TorsionalAxialSweep(self.speed_rad_s, self.frequency_hz[:, k],
                                    self.growth_rate_1_s[:, k], self.vectors[:, :, k],
                                    self.coordinates, self.mass, self.groups,
-                                   self.shares[:, :, k], self.residual[:, k])
+                                   self.shares[:, :, k], self.residual[:, k],
+                                   self.count_method)
+
+    def restricted(self, inside: np.ndarray) -> TorsionalAxialSweep:
+        """The sweep with only the points ``inside`` (K, n) of each curve (others NaN).
+
+        Curves with no point inside are dropped; tracking is unchanged (as
+        :meth:`bladeshaft.sweep.Sweep.restricted`).
+        """
+        inside = np.asarray(inside, dtype=bool) & np.isfinite(self.frequency_hz)
+        cols = np.flatnonzero(inside.any(axis=0))
+        inside = inside[:, cols]
+
+        def keep(a):
+            return np.where(inside, a[:, cols], np.nan)
+
+        return TorsionalAxialSweep(self.speed_rad_s.copy(), keep(self.frequency_hz),
+                                   keep(self.growth_rate_1_s), self.vectors[:, :, cols].copy(),
+                                   self.coordinates, self.mass, self.groups,
+                                   np.where(inside[:, None, :], self.shares[:, :, cols],
+                                            np.nan),
+                                   keep(self.residual), self.count_method)
+
+
+TORSIONAL_AXIAL_SOLVERS = ("dense", "band")
+"""The solvers of :func:`torsional_axial_campbell`: every mode densely, or the band
+(:mod:`bladeshaft.torsional_axial_band`)."""
 
 
 def torsional_axial_campbell(rotor: Rotor, speeds_rad_s, *, coriolis: bool = True,
-                             stiffening: bool = True) -> TorsionalAxialSweep:
-    """The tracked axial/torsional modes of ``rotor`` over spin speed (dense solves).
+                             stiffening: bool = True, solver: str = "dense",
+                             n_modes: int | None = None, max_frequency_hz: float | None = None,
+                             progress=None) -> TorsionalAxialSweep:
+    """The tracked axial/torsional modes of ``rotor`` over spin speed.
 
     Parameters
     ----------
@@ -414,19 +527,59 @@ def torsional_axial_campbell(rotor: Rotor, speeds_rad_s, *, coriolis: bool = Tru
         Strictly increasing speeds [rad/s], >= 0.
     coriolis, stiffening : bool
         As :func:`assemble_torsional_axial`.
+    solver : {"dense", "band"}
+        ``"dense"`` (default): every mode at every speed (dense solves); ``"band"``: only
+        the band, on sparse matrices (:mod:`bladeshaft.torsional_axial_band`, the lateral
+        family's :func:`bladeshaft.solve.band.solve_band`), which needs ``n_modes`` or
+        ``max_frequency_hz``.
+    n_modes : int, optional
+        With ``"band"``: the ``n_modes`` modes of smallest ``|lambda|`` at each speed (the
+        undamped natural frequency ``2 pi f_n``); with ``"dense"``: not taken (use
+        :meth:`TorsionalAxialSweep.lowest`).
+    max_frequency_hz : float, optional
+        With ``"band"``: every mode with ``|lambda| <= 2 pi max_frequency_hz`` [Hz].
+    progress : callable, optional
+        ``progress(done, total)`` after each requested speed of a band solve.
 
     Returns
     -------
     TorsionalAxialSweep
-        Every mode of the axial/torsional coordinates, tracked by continuation
-        (:func:`bladeshaft.tracking.track`, mass-weighted correlation).
+        The modes of the axial/torsional coordinates (every one, or the band's, NaN
+        outside it), tracked by continuation (:func:`bladeshaft.tracking.track`,
+        mass-weighted correlation); a band sweep's ``count_method`` says how each speed's
+        number of modes was confirmed.
+
+    Raises
+    ------
+    ModelError
+        For ``"band"`` without exactly one of ``n_modes`` and ``max_frequency_hz``, or
+        either with ``"dense"``.
+    SolverError
+        From the band solver: a mode of the band not verified, or its count not matching
+        an independent one (the speed is named).
     """
-    from ._validate import as_array, as_increasing
+    from ._validate import as_array, as_choice, as_increasing, as_int
     from .solve.dense import solve_batch
     from .tracking import Batch, track
 
     speeds = as_increasing(speeds_rad_s, name="speeds_rad_s")
     as_array(speeds, name="speeds_rad_s", nonnegative=True)
+    as_choice(solver, name="solver", choices=TORSIONAL_AXIAL_SOLVERS)
+    if solver == "band":
+        if (n_modes is None) == (max_frequency_hz is None):
+            raise ModelError("solver 'band' needs exactly one of n_modes and "
+                             "max_frequency_hz (the band)")
+        if n_modes is not None:
+            n_modes = as_int(n_modes, name="n_modes", minimum=1)
+        else:
+            max_frequency_hz = as_float(max_frequency_hz, name="max_frequency_hz",
+                                        positive=True)
+        return _band_campbell(rotor, np.asarray(speeds, dtype=float), n_modes,
+                              max_frequency_hz, coriolis, stiffening, progress)
+    if n_modes is not None or max_frequency_hz is not None:
+        raise ModelError("n_modes and max_frequency_hz choose the band of solver 'band'; the "
+                         "dense solver solves every mode (keep the lowest curves with "
+                         "TorsionalAxialSweep.lowest)")
     first = assemble_torsional_axial(rotor, float(speeds[0]), coriolis=coriolis,
                                      stiffening=stiffening)
     mass = first.mass
@@ -449,6 +602,46 @@ def torsional_axial_campbell(rotor: Rotor, speeds_rad_s, *, coriolis: bool = Tru
     return TorsionalAxialSweep(np.array(speeds, dtype=float), lam.imag / (2 * np.pi), lam.real,
                                tracked.vectors, first.coordinates, np.array(mass), groups,
                                shares, residual)
+
+
+def _band_campbell(rotor, speeds, n_modes, max_frequency_hz, coriolis, stiffening,
+                   progress) -> TorsionalAxialSweep:
+    """``torsional_axial_campbell(..., solver="band")``: NaN outside the band, dense order."""
+    from .torsional_axial_band import band_modes
+
+    poly = torsional_axial_polynomial(rotor, coriolis=coriolis, stiffening=stiffening)
+    band = band_modes(poly, speeds, n_modes=n_modes, max_frequency_hz=max_frequency_hz,
+                      progress=progress)
+    lam = band.eigenvalues
+    groups, shares = energy_shares(band.vectors, band.mass, poly.coordinates)
+    sweep = TorsionalAxialSweep(np.array(speeds, dtype=float), lam.imag / (2 * np.pi),
+                                lam.real, band.vectors, poly.coordinates, band.mass, groups,
+                                shares, band.residual, count_method=band.count_method)
+    return _dense_order(sweep.restricted(band.in_band))
+
+
+def _dense_order(sweep: TorsionalAxialSweep) -> TorsionalAxialSweep:
+    """The curves in the dense sweep's order: ascending frequency at the first speed.
+
+    As the dense solver orders a point's modes (:func:`bladeshaft.solve.dense._select`):
+    by ``Im(lambda)``, stable, real roots (frequency 0) from the largest ``Re`` down; the
+    band solver's are by ``|lambda|``, which differs where a root is real (overdamped).
+    Curves that enter the band after the first speed follow, in the order of the speed
+    and frequency where they enter.
+    """
+    freq, growth = sweep.frequency_hz, sweep.growth_rate_1_s
+    entry = np.argmax(np.isfinite(freq), axis=0)          # the first speed in the band
+    cols = np.arange(freq.shape[1])
+    f0, g0 = freq[entry, cols], growth[entry, cols]
+    order = np.lexsort((cols, np.where(f0 == 0.0, -g0, 0.0), f0, entry))
+
+    def take(a):
+        return a[..., order]
+
+    return TorsionalAxialSweep(sweep.speed_rad_s, take(freq), take(growth),
+                               take(sweep.vectors), sweep.coordinates, sweep.mass,
+                               sweep.groups, take(sweep.shares), take(sweep.residual),
+                               sweep.count_method)
 
 
 # -- crossings with engine-order and fixed-frequency lines ----------------------------------

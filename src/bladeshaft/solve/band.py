@@ -351,7 +351,8 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
                count: int | None = None, max_count: int | None = None,
                contour_speeds: str = "ends",
                progress: Callable[[int, int], None] | None = None,
-               bearing_frequency: str | None = None) -> BandSolution:
+               bearing_frequency: str | None = None,
+               zero_modes: str = "paired") -> BandSolution:
     """The band's modes of ``poly`` (a :class:`~bladeshaft.assembly.MatrixPolynomial`).
 
     Parameters
@@ -382,6 +383,14 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
         speed only when asked for by name (``"synchronous"``); without it they are refused
         (:class:`~bladeshaft.errors.ModelError`): the band solver has no matched whirl
         (:func:`bladeshaft.sweep.matched_whirl` solves densely).
+    zero_modes : {"paired", "rigid"}
+        How many modes are reported at exactly zero for ``r`` rigid-body modes:
+        ``"paired"`` (default, the lateral family's): half the zero roots
+        (:func:`_zero_modes`; a spinning free rotor's tilt partners leave zero as the
+        gyroscopic precession, a mode of its own); ``"rigid"``: ``r`` always, as the dense
+        solver reports them, each ``K N = 0`` being a root at every speed, and a partner
+        that leaves zero (a damped free rotor's real root near ``-alpha``) reported as a
+        mode of its own (the torsional/axial family, :mod:`bladeshaft.torsional_axial_band`).
 
     Returns
     -------
@@ -396,6 +405,7 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
     """
     speeds = np.atleast_1d(np.asarray(speeds_rad_s, dtype=float))
     as_choice(contour_speeds, name="contour_speeds", choices=("ends", "none"))
+    as_choice(zero_modes, name="zero_modes", choices=("paired", "rigid"))
     if poly.is_frequency_dependent and bearing_frequency != "synchronous":
         names = ", ".join(t.label for t in poly.tables if t.is_frequency_dependent)
         raise ModelError(f"{names} depends on the whirl frequency: the band solver takes it "
@@ -429,7 +439,8 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
                 "densely (solver 'dense', or 'auto', which does so by itself)")
         try:
             return _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid,
-                          dense_mass, mass, progress, contour_speeds == "ends")
+                          dense_mass, mass, progress, contour_speeds == "ends",
+                          zero_modes == "rigid")
         except _BandTooSmall as exc:
             if fixed:
                 raise SolverError(f"band solve: the band holds more than the {count} modes "
@@ -446,7 +457,7 @@ class _BandTooSmall(Exception):
 
 
 def _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid, dense_mass, mass,
-           progress, contour) -> BandSolution:
+           progress, contour, every_rigid=False) -> BandSolution:
     k_pts, n = speeds.size, poly.n_dof
     lam_out = np.zeros((k_pts, count), dtype=complex)
     vec_out = np.zeros((k_pts, n, count), dtype=complex)
@@ -481,7 +492,7 @@ def _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid, dense_ma
                 lam, states, partners = _arpack(speed, count - r // 2,
                                                 start if attempt == 0 else None,
                                                 wide=attempt > 0)
-                zeros = _zero_modes(r, partners) if r else 0
+                zeros = (r if every_rigid else _zero_modes(r, partners)) if r else 0
                 n_solve = count - zeros
                 lam, states = lam[:n_solve], states[:, :n_solve]
                 if lam.size < n_solve:
