@@ -139,17 +139,12 @@ def test_the_lateral_motion_refuses_the_axial_torsional_keys_by_name(motion, tmp
 
 
 @pytest.mark.parametrize("motion", ["torsional_axial", "all"])
-def test_the_band_solver_is_refused_with_the_axial_torsional_motion(motion, tmp_path):
-    """The family is solved densely (every mode): refused when the file is read, by name,
-    not when the sweep is solved; "dense" and "auto" load."""
+def test_the_band_solver_loads_with_the_axial_torsional_motion(motion, tmp_path):
+    """The family has a band path now (torsional_axial_campbell(solver="band"),
+    tests/test_torsional_axial_band.py): "band" loads as "dense" and "auto" do."""
     doc = doc_of()
-    doc["analysis"] |= {"motion": motion, "solver": "band", "n_modes": 2}
-    with pytest.raises(ModelError, match=rf"analysis.solver = 'band' with analysis.motion = "
-                                         rf"'{motion}': the torsional/axial family is solved "
-                                         r"densely \(every mode\); give solver = 'dense' or "
-                                         r"'auto'"):
-        load(doc, tmp_path)
-    for solver in ("dense", "auto"):
+    doc["analysis"] |= {"motion": motion, "n_modes": 2}
+    for solver in ("band", "dense", "auto"):
         doc["analysis"]["solver"] = solver
         assert load(doc, tmp_path).analysis.solver == solver
 

@@ -9,9 +9,12 @@ damping (``beta K`` of a flexible hub: a damping term in ``Omega^2``), a torsion
 coupling, and free ones (rigid-body zero modes, deflated):
 
 - the sparse coefficients are the dense assembly's at every speed (to round-off);
-- with ``n_modes = k`` every band point is the dense tracked curve's point of the same
-  column (same modes, same order): measured <= 2e-13 of the point's ``|lambda|`` (tolerance
-  1e-10), the band at each speed the ``k`` dense modes of smallest ``|lambda|``;
+- with ``n_modes = k`` every band point is the point of a dense tracked curve, the curves
+  matched in the same order (a subsequence: the dense sweep has every mode): measured
+  <= 4e-13 of ``|lambda|`` undamped, 2e-12 damped, 1.6e-11 on the damped free fan
+  (tolerance 1e-10; its real root near ``-alpha``, condition number 3e10, differs by
+  1.2e-9: within ten times its first-order bound), the band at each speed the ``k`` dense
+  modes of smallest ``|lambda|``;
 - with ``max_frequency_hz`` the band at each speed is exactly the dense modes of
   ``|lambda| <= 2 pi f``;
 - the count check: conservative points are counted at every speed (Sylvester), damped
@@ -233,3 +236,20 @@ def test_campbell_motion_takes_the_band():
                                rtol=1e-12)
     lateral = campbell(rotor, SPEEDS, solver="band", n_modes=6)   # and the lateral band
     np.testing.assert_allclose(both.lateral.frequency_hz, lateral.frequency_hz, rtol=1e-12)
+
+
+def test_the_free_rotor_count_sees_a_missed_mode():
+    """The inertia count of a free undamped rotor refuses a band with a mode left out."""
+    from bladeshaft.errors import SolverError
+    from bladeshaft.solve.count import sylvester_count
+    from bladeshaft.torsional_axial_band import _count_free
+
+    rotor = rotor_of("free rigid")
+    poly = torsional_axial_polynomial(rotor)
+    band = torsional_axial_campbell(rotor, [300.0], solver="band", n_modes=7)
+    lam = 2j * np.pi * band.frequency_hz[0] + band.growth_rate_1_s[0]
+    in_band = np.arange(lam.size) < 6        # the seventh as a guard: the count's gap
+    assert _count_free(poly, 300.0, lam, in_band, sylvester_count) == "Sylvester inertia"
+    missed = np.delete(lam, 3)                # the fourth mode stepped over
+    with pytest.raises(SolverError, match="a mode was missed"):
+        _count_free(poly, 300.0, missed, np.arange(missed.size) < 5, sylvester_count)

@@ -1105,21 +1105,6 @@ def _check_torsional_axial(rotor: Rotor, motion: str) -> None:
         raise ModelError(f"analysis.motion = {motion!r}: {exc}") from None
 
 
-def _refuse_band_motion(analysis: Analysis) -> None:
-    """``solver = "band"`` with the axial/torsional motion: refused at load, by name.
-
-    The torsional/axial family is solved densely, every mode (its order is two per station
-    plus the disks' ND = 0 modes: on a 300-station shaft, order 600, one dense solve takes
-    about 2.6 s and the tracked sweep about 6.5 s a speed on one core,
-    ``benchmarks/torsional_axial_dense.py``); the Campbell sweep refused the band only
-    when it was solved.
-    """
-    if analysis.solver == "band":
-        raise ModelError(f"analysis.solver = 'band' with analysis.motion = "
-                         f"{analysis.motion!r}: the torsional/axial family is solved densely "
-                         "(every mode); give solver = 'dense' or 'auto' (the default)")
-
-
 def _refuse_lateral_torsion(doc: dict, path: Path) -> None:
     """``analysis.motion = "lateral"``: the axial/torsional keys refused by name.
 
@@ -1904,8 +1889,7 @@ def model_from_mapping(doc: dict, *, path: str | Path,
                                          name="disk.cache"):
         fe_cache = ArrayCache(cache_dir)
     analysis = _analysis(doc["analysis"], rotor)
-    if analysis.motion != "lateral":
-        _refuse_band_motion(analysis)
+    if analysis.motion != "lateral":  # solver = "band" too: torsional_axial_campbell's band
         _check_torsional_axial(rotor, analysis.motion)
     if analysis.n_modes is not None and analysis.n_modes > rotor.n_dof:
         raise ModelError(f"analysis.n_modes must be <= the rotor's {rotor.n_dof} modes; got "
