@@ -11,9 +11,9 @@ coupling, and free ones (rigid-body zero modes, deflated):
 - the sparse coefficients are the dense assembly's at every speed (to round-off);
 - with ``n_modes = k`` every band point is the point of a dense tracked curve, the curves
   matched in the same order (a subsequence: the dense sweep has every mode): measured
-  <= 4e-13 of ``|lambda|`` undamped, 2e-12 damped, 1.6e-11 on the damped free fan
-  (tolerance 1e-10; its real root near ``-alpha``, condition number 3e10, differs by
-  1.2e-9: within ten times its first-order bound), the band at each speed the ``k`` dense
+  <= 4.5e-13 of ``|lambda|`` undamped, 2e-12 damped, 2e-11 on the damped free fan
+  (tolerance 1e-10; its real root near ``-alpha``, condition number 3e10, differs by about
+  1e-9: within ten times its first-order bound), the band at each speed the ``k`` dense
   modes of smallest ``|lambda|``;
 - with ``max_frequency_hz`` the band at each speed is exactly the dense modes of
   ``|lambda| <= 2 pi f``;
@@ -253,3 +253,21 @@ def test_the_free_rotor_count_sees_a_missed_mode():
     missed = np.delete(lam, 3)                # the fourth mode stepped over
     with pytest.raises(SolverError, match="a mode was missed"):
         _count_free(poly, 300.0, missed, np.arange(missed.size) < 5, sylvester_count)
+
+
+def test_a_long_shaft_with_near_degenerate_modes_to_round_off():
+    """The benchmark's drive train on 80 stations (order 160): torsional and axial modes
+    within 1 % of each other mix in the Ritz vectors, which give them to only 1.2e-6
+    (measured without the refinement); refined, every band point is the dense one to
+    7e-13 of ``|lambda|`` (tolerance 1e-10)."""
+    n = 80
+    shaft = BeamShaft(np.linspace(0.0, 1.5, n), 0.06, 0.0, 211e9, 81.2e9, 7810.0)
+    rotor = Rotor(shaft=shaft,
+                  bearings=[Bearing(0, kxx=1e8, kyy=1e8, kzz=5e8, czz=2e3),
+                            Bearing(n - 1, kxx=1e8, kyy=1e8)],
+                  disks=[RigidDisk(k, 20.0, 0.3, 0.15) for k in (19, 39, 59)])
+    speeds = np.linspace(0.0, 1000.0, 3)
+    dense = torsional_axial_campbell(rotor, speeds)
+    band = torsional_axial_campbell(rotor, speeds, solver="band", n_modes=12)
+    finite = _compare(dense, band, rotor)[0]
+    assert np.all(finite.sum(axis=1) == 12)

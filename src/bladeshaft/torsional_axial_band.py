@@ -276,18 +276,21 @@ def band_modes(poly: TorsionalAxialPolynomial, speeds: np.ndarray, *, n_modes=No
 
 
 def _refined(poly, speeds, sol):
-    """The band's eigenpairs after one step of inverse iteration at each eigenvalue.
+    """The band's eigenpairs after inverse iteration at each eigenvalue.
 
     The band solver's pairs meet its backward-error bound, but the backward error is
     relative to ``||K||``, and a bar's stiffness is large against ``omega^2 M`` of the
-    lowest modes: their eigenvalues' condition numbers are large, their frequencies
-    measured good to only about 1e-8 (a dense solve, to about 1e-12). One step
-    ``x <- Q(lambda)^-1 Q'(lambda) x`` at the eigenvalue itself (one complex sparse LU a
-    mode; converging at the ratio of the eigenvalue's error to its distance from the next
-    one) and the root of the quadratic Rayleigh quotient ``x^H Q(mu) x = 0`` nearest it
-    give them to round-off. A step is kept only where it stays verified (backward error
-    within the bound) and near the eigenvalue it started from; the band's modes only (the
-    guard modes, reported nowhere, are left as solved); rigid-body zeros are exact already.
+    lowest modes, and near-degenerate modes (a 300-station shaft's torsional and axial
+    modes within 1 % of each other) mix in the Ritz vectors: measured, frequencies good to
+    only 1e-8 .. 2e-6 (a dense solve, to about 1e-12). A step ``x <- Q(mu)^-1 Q'(mu) x``
+    at the current eigenvalue ``mu`` (one complex sparse LU; converging at the ratio of its
+    error to its distance from the next mode) and the root of the quadratic Rayleigh
+    quotient ``x^H Q(mu) x = 0`` nearest it, repeated up to :data:`_REFINE_STEPS` times
+    until ``mu`` moves by less than 1e-13 of itself, give them to round-off. The result
+    is kept only where it stays verified (backward error within the bound) and nearer the
+    eigenvalue it started from than half the distance to any other solved one (it did not
+    slide to a neighbour); the band's modes only (the guard modes, reported nowhere, are
+    left as solved); rigid-body zeros are exact already.
     """
     import scipy.sparse.linalg as spla
 
@@ -299,26 +302,36 @@ def _refined(poly, speeds, sol):
     for i, speed in enumerate(speeds):
         m, c, k = poly.sparse_at(float(speed))
         norms = [float(spla.norm(a, 1)) if a.nnz else 0.0 for a in (m, c, k)]
+        start = lam[i].copy()
         for j in np.flatnonzero(np.asarray(sol.in_band[i]) & (lam[i] != 0)):
-            mu, x = lam[i, j], vectors[i, :, j]
-            q = sp.csc_array(k + mu * c + (mu * mu) * m, dtype=complex)
-            try:
-                v = spla.splu(q).solve((2.0 * mu) * (m @ x) + c @ x)
-            except RuntimeError:  # exactly singular at mu: mu is an eigenvalue
-                continue
-            v = v / np.linalg.norm(v)
-            roots = np.roots([np.vdot(v, a @ v) for a in (m, c, k)])
-            new = roots[np.argmin(np.abs(roots - mu))]
-            if mu.imag >= 0 > new.imag:
-                new, v = new.conj(), v.conj()
-            if mu.imag == 0.0 and abs(new.imag) <= 1e-10 * abs(new):
-                new = complex(new.real, 0.0)  # a real root stays real
-            eta = backward_error(m, c, k, np.array([new]), v[:, None], norms)[0]
-            if eta <= BACKWARD_ERROR_BOUND and abs(new - mu) <= 1e-6 * abs(mu):
-                lam[i, j], vectors[i, :, j], residual[i, j] = new, v, eta
+            others = np.abs(np.delete(start, j) - start[j])
+            reach = 0.5 * float(others.min()) if others.size else np.inf
+            mu, v = start[j], vectors[i, :, j]
+            for _ in range(_REFINE_STEPS):
+                q = sp.csc_array(k + mu * c + (mu * mu) * m, dtype=complex)
+                try:
+                    v = spla.splu(q).solve((2.0 * mu) * (m @ v) + c @ v)
+                except RuntimeError:  # exactly singular at mu: mu is an eigenvalue
+                    break
+                v = v / np.linalg.norm(v)
+                roots = np.roots([np.vdot(v, a @ v) for a in (m, c, k)])
+                new = roots[np.argmin(np.abs(roots - mu))]
+                if start[j].imag >= 0 > new.imag:
+                    new, v = new.conj(), v.conj()
+                if start[j].imag == 0.0 and abs(new.imag) <= 1e-10 * abs(new):
+                    new = complex(new.real, 0.0)  # a real root stays real
+                moved = abs(new - mu)
+                mu = new
+                if moved <= 1e-13 * abs(mu):
+                    break
+            eta = backward_error(m, c, k, np.array([mu]), v[:, None], norms)[0]
+            if eta <= BACKWARD_ERROR_BOUND and abs(mu - start[j]) < reach:
+                lam[i, j], vectors[i, :, j], residual[i, j] = mu, v, eta
         vectors[i] = _normalize(vectors[i], sol.mass)
     return lam, vectors, residual
 
+
+_REFINE_STEPS = 3  # inverse-iteration steps of a band pair at most (two are usually enough)
 
 _GAP = 1e-6  # as the band solver's: a relative gap in |lambda| the count's circle passes
 
