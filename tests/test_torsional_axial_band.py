@@ -18,8 +18,10 @@ coupling, and free ones (rigid-body zero modes, deflated):
 - with ``max_frequency_hz`` the band at each speed is exactly the dense modes of
   ``|lambda| <= 2 pi f``;
 - the count check: conservative points are counted at every speed (Sylvester), damped
-  ones at the ends (argument principle), a free undamped rotor by the inertia of
-  ``K - omega^2 M`` here; a free damped or gyroscopic one is reported "not counted".
+  ones at the ends (argument principle; a free one with its rigid-body roots divided
+  out), a free undamped rotor of rigid disks by the inertia of ``K - omega^2 M`` here; a
+  free gyroscopic one is reported "not counted" where it spins; a mode left out of a band
+  is refused by each count of a free rotor.
 """
 
 import numpy as np
@@ -184,12 +186,15 @@ def test_band_with_n_modes_equals_the_dense_sweep(kind):
                                atol=1e-8)
     expected = {"rigid": "Sylvester inertia", "fan": "Sylvester inertia",
                 "free rigid": "Sylvester inertia"}.get(kind)
+    ends = [0, SPEEDS.size // 2, SPEEDS.size - 1]
     if expected is not None:       # conservative, or free and undamped: every speed
         assert set(band.count_method) == {expected}
-    elif kind.startswith("free"):  # free, with damping or Coriolis: as the lateral band
-        assert set(band.count_method) == {"not counted"}
-    else:                          # damped: the argument principle at the ends
-        assert band.count_method[0] == band.count_method[-1] == "argument principle"
+    elif kind == "free fan":       # free and gyroscopic: its twist's partner stays at zero
+        # but Coriolis touches it: counted at rest only (where C = 0)
+        assert list(band.count_method) == ["argument principle"] + ["not counted"] * 6
+    else:                          # damped (free ones too): the argument principle at the ends
+        assert all(band.count_method[i] == "argument principle" for i in ends)
+        assert set(np.delete(band.count_method, ends)) == {"not counted"}
 
 
 @pytest.mark.parametrize("kind", ["rigid damped", "fan", "free fan"])
@@ -253,6 +258,23 @@ def test_the_free_rotor_count_sees_a_missed_mode():
     missed = np.delete(lam, 3)                # the fourth mode stepped over
     with pytest.raises(SolverError, match="a mode was missed"):
         _count_free(poly, 300.0, missed, np.arange(missed.size) < 5, sylvester_count)
+
+
+def test_the_free_damped_count_sees_a_missed_mode():
+    """The argument principle on the deflated free rotor refuses a band with a mode out."""
+    from bladeshaft.errors import SolverError
+    from bladeshaft.torsional_axial_band import _count_free_contour
+
+    rotor = rotor_of("free fan damped")
+    poly = torsional_axial_polynomial(rotor)
+    band = torsional_axial_campbell(rotor, [300.0], solver="band", n_modes=8)
+    lam = 2j * np.pi * band.frequency_hz[0] + band.growth_rate_1_s[0]
+    in_band = np.arange(lam.size) < 7        # the eighth as a guard: the count's gap
+    assert _count_free_contour(poly, 300.0, lam, in_band) == "argument principle"
+    for j in (2, 4):                          # a real root (near -alpha), a frequency
+        missed = np.delete(lam, j)
+        with pytest.raises(SolverError, match="a mode was missed"):
+            _count_free_contour(poly, 300.0, missed, np.arange(missed.size) < 6)
 
 
 def test_a_long_shaft_with_near_degenerate_modes_to_round_off():

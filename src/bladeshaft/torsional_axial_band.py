@@ -262,6 +262,12 @@ def band_modes(poly: TorsionalAxialPolynomial, speeds: np.ndarray, *, n_modes=No
             for i, speed in enumerate(values):
                 methods[i] = _count_free(poly, float(speed), lam[i], sol.in_band[i],
                                          sylvester_count)
+        elif poly.rigid_body_modes is not None and requested:
+            # a free damped or gyroscopic rotor: the argument principle on the rotor with
+            # its rigid-body roots divided out, at the first, middle and last speed
+            for i in {0, values.size // 2, values.size - 1}:
+                methods[i] = _count_free_contour(poly, float(values[i]), lam[i],
+                                                 sol.in_band[i])
         if requested:
             first.update(sol=sol, methods=methods, residual=residual)
         return Batch(lam, vectors, poly.mass, strict=sol.in_band)
@@ -332,6 +338,87 @@ def _refined(poly, speeds, sol):
 
 
 _REFINE_STEPS = 3  # inverse-iteration steps of a band pair at most (two are usually enough)
+
+def _deflated(poly, speed):
+    """``(M^, C^, K^)`` with ``det Q^(lambda) = c lambda^z det Q(lambda)``, no root at 0.
+
+    ``T = [N, e_j (j not a pivot)]`` (each rigid-body mode ``N_i`` in place of one
+    coordinate where it is not zero, the pivot): the rows of ``Q T`` of the kept unit
+    vectors stay, the row ``N_i^T Q T`` is divided by ``lambda`` (``N_i^T K = 0``) and, for
+    a mode no damper or Coriolis term touches (``C N_i = 0``, ``C^T N_i = 0``: its Jordan
+    partner stays at zero), by ``lambda`` again. ``Q^(0)`` is then regular where
+    ``N_B^T C N_B`` is, ``B`` the touched modes (their partners leave zero as real roots,
+    modes of their own): ``None`` where it is not (nothing is counted).
+    """
+    m, c, k = poly.sparse_at(speed)
+    rigid = poly.rigid_body_modes
+    n = m.shape[0]
+    pivots = [int(np.argmax(np.abs(rigid[:, i]))) for i in range(rigid.shape[1])]
+    t = sp.lil_array(sp.eye_array(n, format="lil"))
+    for i, p in enumerate(pivots):
+        t[:, [p]] = rigid[:, [i]]
+    t = sp.csr_array(t)
+    mt, ct, kt = (sp.csr_array(a @ t) for a in (m, c, k))
+    scale = max(float(abs(c).max()) if c.nnz else 0.0, 1e-300)
+    touched = [i for i in range(rigid.shape[1])
+               if max(np.abs(c @ rigid[:, i]).max(), np.abs(c.T @ rigid[:, i]).max())
+               > 1e-12 * scale * np.abs(rigid[:, i]).sum()]
+    if touched:
+        nb = rigid[:, touched]
+        block = nb.T @ (c @ nb)
+        if np.linalg.cond(block) > 1e12:
+            return None
+    rows_m, rows_c, rows_k = sp.lil_array((n, n)), sp.lil_array((n, n)), sp.lil_array((n, n))
+    keep = np.setdiff1d(np.arange(n), pivots)
+    rows_m[keep] = mt[keep]
+    rows_c[keep] = ct[keep]
+    rows_k[keep] = kt[keep]
+    for i, p in enumerate(pivots):
+        ni = rigid[:, i]
+        nm, nc = ni @ mt, ni @ ct                            # rows N_i^T M T, N_i^T C T
+        if i in touched:                                     # lambda N^T M T + N^T C T
+            rows_c[[p]] = nm[None]
+            rows_k[[p]] = nc[None]
+        else:                                                # N^T M T
+            rows_k[[p]] = nm[None]
+    return tuple(sp.csr_array(a) for a in (rows_m, rows_c, rows_k))
+
+
+def _count_free_contour(poly, speed, lam, in_band) -> str:
+    """Count a free damped or gyroscopic rotor's band by the argument principle.
+
+    On :func:`_deflated` (the rigid-body roots at zero divided out), around a circle in
+    the first gap of the solved ``|lambda|`` at or above the band, the solved roots
+    divided out (:func:`bladeshaft.solve.count.contour_count`): the roots inside must be
+    the solved ones that are not zero (both members of a pair, a real root once).
+    """
+    from .solve.count import contour_count
+
+    size = np.abs(lam)
+    top = max(int(np.sum(in_band)), 1)
+    cut = next((j for j in range(top, size.size)
+                if size[j] - size[j - 1] > _GAP * size[j]), None)
+    if cut is None:
+        return "not counted"
+    radius = 0.5 * (size[cut - 1] + size[cut])
+    deflated = _deflated(poly, speed)
+    if deflated is None:
+        return "not counted"
+    below = lam[:cut][lam[:cut] != 0]
+    known = lam[lam != 0]
+    found = below.size + int(np.sum(below.imag > 0))
+    try:
+        counted = contour_count(*deflated, radius,
+                                known=np.concatenate([known, known[known.imag > 0].conj()]))
+    except SolverError:  # a root on the circle after all: no count here
+        return "not counted"
+    if counted != found:
+        raise SolverError(f"band solve at {speed:g} rad/s: {found} roots found below "
+                          f"|lambda| = {radius:.6g} rad/s where the argument principle "
+                          f"gives {counted}: a mode was missed; solve densely (solver "
+                          "'dense')")
+    return "argument principle"
+
 
 _GAP = 1e-6  # as the band solver's: a relative gap in |lambda| the count's circle passes
 
