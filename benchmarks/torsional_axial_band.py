@@ -8,8 +8,9 @@ swept over ``N_SPEEDS`` speeds: :func:`bladeshaft.torsional_axial_campbell` with
 ``solver="dense"`` (every mode) and ``solver="band"`` (the ``N_MODES`` lowest, sparse), in
 the same run; prints each time, the ratio and the band's largest difference from the dense
 sweep (relative to ``|lambda|``). The dense sweep of the largest shaft is timed on
-``DENSE_SPEEDS_LARGE`` speeds only and scaled per speed (a dense solve of order 2000 takes
-about a minute); the ratio is then per speed.
+``DENSE_SPEEDS_LARGE`` speed only (a dense solve of order 2000 takes minutes; one speed has
+no tracking, so its "per speed" is a lower bound of a sweep's); the ratio is then per
+speed, and the band is compared with the dense solve at that speed.
 """
 
 import time
@@ -23,7 +24,7 @@ from bladeshaft.torsional_axial import torsional_axial_campbell
 SIZES = (300, 1000)
 N_SPEEDS = 21
 N_MODES = 12
-DENSE_SPEEDS_LARGE = 2
+DENSE_SPEEDS_LARGE = 1
 
 
 def _worst(dense, band) -> float:

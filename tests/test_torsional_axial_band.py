@@ -11,7 +11,7 @@ coupling, and free ones (rigid-body zero modes, deflated):
 - the sparse coefficients are the dense assembly's at every speed (to round-off);
 - with ``n_modes = k`` every band point is the point of a dense tracked curve, the curves
   matched in the same order (a subsequence: the dense sweep has every mode): measured
-  <= 4.5e-13 of ``|lambda|`` undamped, 2e-12 damped, 2e-11 on the damped free fan
+  <= 4e-13 of ``|lambda|`` undamped, 2e-12 damped, 2e-11 on the damped free fan
   (tolerance 1e-10; its real root near ``-alpha``, condition number 3e10, differs by about
   1e-9: within ten times its first-order bound), the band at each speed the ``k`` dense
   modes of smallest ``|lambda|``;

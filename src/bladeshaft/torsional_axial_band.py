@@ -30,8 +30,11 @@ rotor with rigid-body modes (a free axial translation or twist). For such a roto
 any damping or Coriolis term (``C = 0``: rigid disks, no dampers) the count is made here
 by the inertia of ``K - omega^2 M`` (``K`` positive semi-definite, its null space the
 rigid-body modes, which count as modes below any ``omega > 0``): one sparse
-factorization a speed. A free rotor with damping or Coriolis is reported ``"not counted"``
-at every speed, as the lateral band path reports it.
+factorization a speed. A free damped rotor is counted by the argument principle at the
+first, middle and last speed on the rotor with its rigid-body roots divided out
+(:func:`_deflated`); a free gyroscopic one spinning is reported ``"not counted"`` (its
+twist's Jordan partner stays at zero but Coriolis touches it), as the lateral band path
+reports every free rotor.
 """
 
 from __future__ import annotations
