@@ -5,8 +5,8 @@ Run: ``OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 python -m benchmarks.torsional_a
 bearings with a thrust stiffness, three rigid disks; the axial/torsional order is two per
 station (``w, theta_z``). Prints the order, the time of one assembly, of one dense solve
 and of :func:`bladeshaft.torsional_axial_campbell` over ``N_SPEEDS`` speeds (tracking
-included), to size a band path for this family: ``[analysis] solver = "band"`` is refused
-with ``motion`` not lateral, every mode is solved densely.
+included): the default, every mode solved densely. The band path (``solver = "band"``)
+against it: ``benchmarks/torsional_axial_band.py``.
 """
 
 import time
