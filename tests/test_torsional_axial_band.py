@@ -293,3 +293,30 @@ def test_a_long_shaft_with_near_degenerate_modes_to_round_off():
     band = torsional_axial_campbell(rotor, speeds, solver="band", n_modes=12)
     finite = _compare(dense, band, rotor)[0]
     assert np.all(finite.sum(axis=1) == 12)
+
+
+def test_crossings_of_a_band_sweep_are_the_dense_ones():
+    """``torsional_axial_resonances`` reads a band sweep as it reads the dense one: the
+    1x and 100 Hz crossings of the band's curves (a rigid-disk train: flat curves, the
+    crossing speed ``2 pi f_n / k`` exact) are the dense sweep's of the same curves."""
+    from bladeshaft.torsional_axial import torsional_axial_resonances
+
+    rotor = rotor_of("rigid damped")
+    speeds = np.linspace(0.0, 3000.0, 13)
+    dense = torsional_axial_campbell(rotor, speeds)
+    band = torsional_axial_campbell(rotor, speeds, solver="band", n_modes=4)
+    top = np.nanmax(band.frequency_hz)
+
+    def crossings(sweep):
+        found = torsional_axial_resonances(sweep, engine_orders=[1], fixed_frequencies_hz=[100.0])
+        return [(r.line, r.speed_rad_s, r.frequency_hz) for r in found
+                if r.frequency_hz <= top * (1 + 1e-9)]
+
+    from_band, from_dense = crossings(band), crossings(dense)
+    assert len(from_band) == len(from_dense) >= 2
+    for (line_b, speed_b, f_b), (line_d, speed_d, f_d) in zip(from_band, from_dense,
+                                                              strict=True):
+        assert line_b == line_d
+        assert abs(speed_b - speed_d) <= 1e-10 * speed_d
+        assert abs(f_b - f_d) <= 1e-10 * f_d
+    assert all(isinstance(x, str) for x in band.curve_labels)
