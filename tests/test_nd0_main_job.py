@@ -279,6 +279,7 @@ def test_the_family_files_use_the_vocabulary(two_inertia_job):
                                             "n_modes_reported", "engine_orders",
                                             "fixed_frequencies_hz", "coriolis",
                                             "centrifugal_stiffening", "any_unstable",
+                                            "solver", "count_method",
                                             "resonances", "critical_speeds", "verification"}
     from bladeshaft.units import quantity
 
@@ -330,3 +331,29 @@ def test_torsional_axial_main_job_writes_the_torque_response_in_closed_form(tmp_
     twist = np.linalg.solve(dyn, np.broadcast_to([0.0, 100.0], (w.size, 2))[..., None])[..., 0]
     got = np.array(entry["theta_z_amplitude_rad"])
     assert np.allclose(got, np.abs(twist), rtol=1e-9, atol=0)
+
+
+def test_solver_band_in_the_main_job_is_the_dense_family(tmp_path):
+    """``solver = "band"`` with the torsional/axial motion: the band of modes below the
+    highest line (2x at the top speed, or the 100 Hz line), equal to the dense sweep's
+    lowest curves, and the same resonances."""
+    def doc(**analysis):
+        d = two_inertias(fixed_frequencies_hz=[100.0], engine_orders=2, **analysis)
+        d["shaft"] = beam(density=7800.0, n=61)          # order 122 with its inertias
+        d["torsional_coupling"][0]["station_b"] = 60
+        d["disk"][1]["station"] = 60
+        return d
+
+    dense = run(load(doc(), tmp_path)).torsional_axial
+    band = run(load(doc(solver="band"), tmp_path)).torsional_axial
+    b, k = band.sweep, band.sweep.n_modes
+    assert 0 < k < dense.sweep.n_modes and b.count_method is not None
+    inside = np.isfinite(b.frequency_hz)
+    top = 1.15 * max(2 * SPEEDS[-1] / (2 * np.pi), 100.0)
+    np.testing.assert_array_equal(inside, dense.sweep.frequency_hz[:, :k] < top)
+    np.testing.assert_allclose(b.frequency_hz[inside], dense.sweep.frequency_hz[:, :k][inside],
+                               rtol=1e-10, atol=1e-9)
+    assert [(r.mode, r.line) for r in band.resonances] == [
+        (r.mode, r.line) for r in dense.resonances]
+    np.testing.assert_allclose([r.speed_rad_s for r in band.resonances],
+                               [r.speed_rad_s for r in dense.resonances], rtol=1e-9)

@@ -1095,13 +1095,34 @@ def _verified_family(sweep):
                    growth_rate_1_s=np.where(ok, sweep.growth_rate_1_s, np.nan))
 
 
+def torsional_axial_band(analysis) -> dict:
+    """The torsional/axial family's band with ``solver = "band"``.
+
+    ``n_modes`` or ``max_frequency_hz`` if given, else every mode below
+    :data:`~bladeshaft.inputs.model_file.DEFAULT_BAND_MARGIN` times the highest line: the
+    steepest engine order at the top speed or the highest fixed frequency (the modes a
+    line can cross), else the default number of modes.
+    """
+    from .inputs.model_file import DEFAULT_BAND_MARGIN, DEFAULT_BAND_MODES
+
+    if analysis.n_modes is not None:
+        return {"n_modes": analysis.n_modes}
+    if analysis.max_frequency_hz is not None:
+        return {"max_frequency_hz": analysis.max_frequency_hz}
+    top_hz = max([analysis.top_order * float(np.max(analysis.speeds_rad_s)) / (2 * np.pi),
+                  *getattr(analysis, "fixed_frequencies_hz", ())])
+    if top_hz > 0:
+        return {"max_frequency_hz": DEFAULT_BAND_MARGIN * top_hz}
+    return {"n_modes": DEFAULT_BAND_MODES}
+
+
 def torsional_axial_step(spec, *, progress: StepProgress | None = None
                          ) -> TorsionalAxialResult | None:
     """The torsional/axial Campbell sweep, its resonances and critical speeds.
 
     :func:`~bladeshaft.torsional_axial.torsional_axial_campbell` over ``[analysis]
-    speeds_rad_s`` with its ``coriolis`` and ``centrifugal_stiffening`` switches (the
-    family is solved densely: ``solver`` and the band keys are the lateral family's),
+    speeds_rad_s`` with its ``coriolis`` and ``centrifugal_stiffening`` switches (every
+    mode densely; with ``solver = "band"`` the band of :func:`torsional_axial_band`),
     the lowest ``n_modes`` curves reported, their crossings with the engine orders and
     ``fixed_frequencies_hz`` (:func:`~bladeshaft.torsional_axial.
     torsional_axial_resonances`) and with the ``1x`` line (critical speeds). ``None``
@@ -1112,10 +1133,11 @@ def torsional_axial_step(spec, *, progress: StepProgress | None = None
     an = spec.analysis
     if getattr(an, "motion", "lateral") == "lateral":
         return None
-    tick = _counted(progress, 1)  # one dense solve per speed, in one batch: one unit
+    tick = _counted(progress, 1)  # the sweep in one batch: one unit
+    band = ({"solver": "band", **torsional_axial_band(an)} if an.solver == "band" else {})
     sweep = _verified_family(torsional_axial_campbell(
         spec.rotor, an.speeds_rad_s, coriolis=an.coriolis,
-        stiffening=an.centrifugal_stiffening))
+        stiffening=an.centrifugal_stiffening, **band))
     tick()
     reported = sweep.lowest(an.n_modes)
     fixed = tuple(getattr(an, "fixed_frequencies_hz", ()))

@@ -250,7 +250,9 @@ def torsional_axial_dict(result: AnalysisResult) -> dict:
     ``blade_share`` (kinetic-energy shares of the shaft's ``w``, its ``theta_z`` and the
     disks' ND = 0 modes), ``backward_error``; ``curve_labels`` (one per curve), ``groups``,
     ``coordinates``, ``n_modes_reported``, ``engine_orders``, ``fixed_frequencies_hz``,
-    ``coriolis``, ``centrifugal_stiffening``, ``any_unstable`` (every computed curve),
+    ``coriolis``, ``centrifugal_stiffening``, ``solver`` (``"dense"``: every mode, or
+    ``"band"``), ``count_method`` (per speed, how a band's count was confirmed; null for
+    a dense sweep), ``any_unstable`` (every computed curve),
     ``resonances`` (``mode``, ``line`` ``"2x"`` / ``"100 Hz"``, ``order`` or
     ``fixed_frequency_hz`` (the other null), ``speed_rad_s``, ``speed_rpm``,
     ``frequency_hz``, ``label``, and with an operating range ``in_operating_range``),
@@ -313,6 +315,9 @@ def torsional_axial_dict(result: AnalysisResult) -> dict:
         "fixed_frequencies_hz": list(family.fixed_frequencies_hz),
         "coriolis": an.coriolis,
         "centrifugal_stiffening": an.centrifugal_stiffening,
+        "solver": "dense" if sweep.count_method is None else "band",
+        "count_method": (None if sweep.count_method is None
+                         else [str(m) for m in sweep.count_method]),
         "any_unstable": family.any_unstable,
         "resonances": resonances,
         "critical_speeds": criticals,

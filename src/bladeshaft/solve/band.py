@@ -174,7 +174,7 @@ class BandSolution:
 class _Speed:
     """The shift-inverted operator of one speed and its Rayleigh-Ritz iteration."""
 
-    def __init__(self, mass, damping, stiffness, sigma, gamma, rigid):
+    def __init__(self, mass, damping, stiffness, sigma, gamma, rigid, zero_scale=1e-9):
         self.m, self.c, self.k = mass, damping, stiffness
         self.n = mass.shape[0]
         self.sigma, self.gamma = sigma, gamma
@@ -191,7 +191,7 @@ class _Speed:
         self.zero = 0.0
         if rigid is not None and rigid.shape[1]:
             self.rigid = np.vstack([rigid, np.zeros_like(rigid)])
-            self.zero = 1e-9 * gamma
+            self.zero = zero_scale * gamma
 
     def apply(self, z: np.ndarray) -> np.ndarray:
         """``D^-1 (A - sigma)^-1 D z`` of a block, scaled states ``z = [x; x' / gamma]``."""
@@ -283,6 +283,14 @@ def _real_block(states: np.ndarray) -> np.ndarray:
     return np.hstack([states.real, states.imag])
 
 
+_JORDAN_ZERO = 1e-7
+"""With ``zero_modes = "rigid"`` (the torsional/axial family), a root within this times
+the eigenvalue scale ``gamma`` of zero is a rigid-body mode's Jordan partner, dropped: a
+double root at zero that no damper touches splits by round-off as ``sqrt(eps) gamma``
+(1.5e-8 gamma; measured 1.2e-9 gamma on a 61-station free train, past the lateral
+family's 1e-9). The lateral family keeps 1e-9 (its results unchanged)."""
+
+
 def _pick(lam: np.ndarray, states: np.ndarray, count: int, zero: float):
     """The ``count`` Ritz pairs of smallest ``|lambda|`` with ``Im >= 0``, and the zeros.
 
@@ -351,7 +359,8 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
                count: int | None = None, max_count: int | None = None,
                contour_speeds: str = "ends",
                progress: Callable[[int, int], None] | None = None,
-               bearing_frequency: str | None = None) -> BandSolution:
+               bearing_frequency: str | None = None,
+               zero_modes: str = "paired") -> BandSolution:
     """The band's modes of ``poly`` (a :class:`~bladeshaft.assembly.MatrixPolynomial`).
 
     Parameters
@@ -382,6 +391,14 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
         speed only when asked for by name (``"synchronous"``); without it they are refused
         (:class:`~bladeshaft.errors.ModelError`): the band solver has no matched whirl
         (:func:`bladeshaft.sweep.matched_whirl` solves densely).
+    zero_modes : {"paired", "rigid"}
+        How many modes are reported at exactly zero for ``r`` rigid-body modes:
+        ``"paired"`` (default, the lateral family's): half the zero roots
+        (:func:`_zero_modes`; a spinning free rotor's tilt partners leave zero as the
+        gyroscopic precession, a mode of its own); ``"rigid"``: ``r`` always, as the dense
+        solver reports them, each ``K N = 0`` being a root at every speed, and a partner
+        that leaves zero (a damped free rotor's real root near ``-alpha``) reported as a
+        mode of its own (the torsional/axial family, :mod:`bladeshaft.torsional_axial_band`).
 
     Returns
     -------
@@ -396,6 +413,7 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
     """
     speeds = np.atleast_1d(np.asarray(speeds_rad_s, dtype=float))
     as_choice(contour_speeds, name="contour_speeds", choices=("ends", "none"))
+    as_choice(zero_modes, name="zero_modes", choices=("paired", "rigid"))
     if poly.is_frequency_dependent and bearing_frequency != "synchronous":
         names = ", ".join(t.label for t in poly.tables if t.is_frequency_dependent)
         raise ModelError(f"{names} depends on the whirl frequency: the band solver takes it "
@@ -429,7 +447,8 @@ def solve_band(poly, speeds_rad_s, *, n_modes: int | None = None,
                 "densely (solver 'dense', or 'auto', which does so by itself)")
         try:
             return _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid,
-                          dense_mass, mass, progress, contour_speeds == "ends")
+                          dense_mass, mass, progress, contour_speeds == "ends",
+                          zero_modes == "rigid")
         except _BandTooSmall as exc:
             if fixed:
                 raise SolverError(f"band solve: the band holds more than the {count} modes "
@@ -446,7 +465,7 @@ class _BandTooSmall(Exception):
 
 
 def _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid, dense_mass, mass,
-           progress, contour) -> BandSolution:
+           progress, contour, every_rigid=False) -> BandSolution:
     k_pts, n = speeds.size, poly.n_dof
     lam_out = np.zeros((k_pts, count), dtype=complex)
     vec_out = np.zeros((k_pts, n, count), dtype=complex)
@@ -472,7 +491,8 @@ def _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid, dense_ma
             for attempt in range(4):
                 sigma = -gamma * 1e-6 * (1.0 + attempt)  # a shift off every eigenvalue
                 try:
-                    speed = _Speed(m, c, k, sigma, gamma, rigid)
+                    speed = _Speed(m, c, k, sigma, gamma, rigid,
+                                   _JORDAN_ZERO if every_rigid else 1e-9)
                 except _Singular:
                     continue
                 # a retry starts afresh: the previous speed's modes may miss the one lost
@@ -481,7 +501,7 @@ def _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid, dense_ma
                 lam, states, partners = _arpack(speed, count - r // 2,
                                                 start if attempt == 0 else None,
                                                 wide=attempt > 0)
-                zeros = _zero_modes(r, partners) if r else 0
+                zeros = (r if every_rigid else _zero_modes(r, partners)) if r else 0
                 n_solve = count - zeros
                 lam, states = lam[:n_solve], states[:, :n_solve]
                 if lam.size < n_solve:
