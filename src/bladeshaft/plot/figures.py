@@ -251,6 +251,7 @@ def _torsional_axial_response_figures(result: AnalysisResult) -> Iterator[tuple[
                        getattr(result, "torsional_axial_responses", ()), strict=True):
         yield name, torsional_axial_response_diagram(
             r, operating_range_rad_s=result.spec.analysis.operating_range_rad_s,
+            coupling_names=[c.label for c in result.spec.rotor.torsional_couplings],
             unstable=None if family is None else family.unstable_at(r.speed_rad_s))[0]
 
 

@@ -461,7 +461,8 @@ def _unstable_spans(speed: np.ndarray, unstable: np.ndarray) -> list[tuple[float
 
 
 def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s=None,
-                                     title: str | None = None, unstable=None):
+                                     title: str | None = None, unstable=None,
+                                     coupling_names=None):
     """Axial/torsional forced response against spin speed, one panel per quantity (log).
 
     The panels that have something to show: the twist amplitude ``|theta_z|`` [mrad] and
@@ -481,6 +482,9 @@ def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s
         The speeds where the rotor's torsional/axial family is unstable
         (:meth:`bladeshaft.analysis.TorsionalAxialResult.unstable_at`), shaded in the
         unstable colour on every panel: a steady state there means nothing.
+    coupling_names : sequence of str, optional
+        The torsional couplings' names in the legend (``Rotor.torsional_couplings``'
+        labels); ``coupling 0, 1, ...`` without.
 
     Returns
     -------
@@ -503,7 +507,8 @@ def torsional_axial_response_diagram(response, *, ax=None, operating_range_rad_s
     if response.span_torque_n_m.shape[1] and np.any(response.span_torque_n_m != 0):
         torques.append(("shaft, largest span", np.abs(response.span_torque_n_m).max(axis=1)))
     for j, c in enumerate(response.coupling_torque_n_m.T):
-        torques.append((f"coupling {j}", np.abs(c)))
+        name = coupling_names[j] if coupling_names is not None else f"coupling {j}"
+        torques.append((name, np.abs(c)))
     if torques:
         panels.append(("torque amplitude [N m]", torques))
     if response.blades:
