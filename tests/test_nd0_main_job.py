@@ -357,3 +357,15 @@ def test_solver_band_in_the_main_job_is_the_dense_family(tmp_path):
         (r.mode, r.line) for r in dense.resonances]
     np.testing.assert_allclose([r.speed_rad_s for r in band.resonances],
                                [r.speed_rad_s for r in dense.resonances], rtol=1e-9)
+
+
+def test_check_names_the_family_solver_and_its_band(tmp_path):
+    # the default band of solver = "band": 1.15 times the highest line, here 2x at the top
+    # speed, 2 x 2000 rad/s = 636.6 Hz (above the 100 Hz line)
+    for analysis, expected in (({}, "dense (every mode)"),
+                               ({"solver": "band"}, "band of the modes below 732.1 Hz"),
+                               ({"solver": "band", "n_modes": 3},
+                                "band of the lowest 3 modes")):
+        lines = model_summary_lines(load(two_inertias(engine_orders=2, **analysis),
+                                         tmp_path), estimate=False)
+        assert any(expected in line for line in lines), (expected, lines)

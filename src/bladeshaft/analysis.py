@@ -1005,7 +1005,8 @@ class TorsionalAxialResult:
     ----------
     sweep : bladeshaft.torsional_axial.TorsionalAxialSweep
         Every tracked curve of the axial/torsional coordinates over ``[analysis]
-        speeds_rad_s`` (dense solves; the speeds of the lateral sweep).
+        speeds_rad_s`` (dense solves, or the band with ``solver = "band"``; the speeds of
+        the lateral sweep).
     n_modes : int or None
         ``[analysis] n_modes``: the results and figures hold the lowest ``n_modes`` curves
         (:attr:`reported`), as the lateral family's; ``None``: all.
@@ -1177,7 +1178,13 @@ def torsional_axial_summary_lines(spec) -> list[str]:
                      f"{c.stiffness_n_m_rad:.4g} N m/rad, {c.damping_n_m_s_rad:.4g} N m s/rad")
     an = spec.analysis
     fixed = tuple(getattr(an, "fixed_frequencies_hz", ()))
-    lines.append("torsional/axial Campbell sweep: the same speeds, dense, engine orders "
+    if an.solver == "band":
+        band = torsional_axial_band(an)
+        solver = ("band of " + (f"the lowest {band['n_modes']} modes" if "n_modes" in band
+                                else f"the modes below {band['max_frequency_hz']:.4g} Hz"))
+    else:
+        solver = "dense (every mode)"
+    lines.append(f"torsional/axial Campbell sweep: the same speeds, {solver}, engine orders "
                  + (", ".join(str(k) for k in an.engine_orders) or "none")
                  + ", fixed frequencies "
                  + (", ".join(f"{f:g}" for f in fixed) + " Hz" if fixed else "none")
