@@ -361,7 +361,7 @@ def test_solver_band_in_the_main_job_is_the_dense_family(tmp_path):
 
 def test_check_names_the_family_solver_and_its_band(tmp_path):
     # the default band of solver = "band": 1.15 times the highest line, here 2x at the top
-    # speed, 2 x 2000 rad/s = 636.6 Hz (above the 100 Hz line)
+    # speed, 2 x 2000 rad/s = 636.6 Hz
     for analysis, expected in (({}, "dense (every mode)"),
                                ({"solver": "band"}, "band of the modes below 732.1 Hz"),
                                ({"solver": "band", "n_modes": 3},
