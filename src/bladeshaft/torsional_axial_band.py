@@ -406,9 +406,7 @@ def _count_free_contour(poly, speed, lam, in_band) -> str:
     from .solve.count import contour_count
 
     size = np.abs(lam)
-    top = max(int(np.sum(in_band)), 1)
-    cut = next((j for j in range(top, size.size)
-                if size[j] - size[j - 1] > _GAP * size[j]), None)
+    cut = _first_gap(size, in_band)
     if cut is None:
         return "not counted"
     radius = 0.5 * (size[cut - 1] + size[cut])
@@ -434,6 +432,17 @@ def _count_free_contour(poly, speed, lam, in_band) -> str:
 _GAP = 1e-6  # as the band solver's: a relative gap in |lambda| the count's circle passes
 
 
+def _first_gap(size: np.ndarray, in_band: np.ndarray) -> int | None:
+    """Where a count's circle (or frequency) can pass: the first gap in ``size``.
+
+    ``size`` the solved ``|lambda|`` ascending; the number of roots below the first
+    relative gap at or above the band, ``None`` if there is none.
+    """
+    top = max(int(np.sum(in_band)), 1)
+    return next((j for j in range(top, size.size)
+                 if size[j] - size[j - 1] > _GAP * size[j]), None)
+
+
 def _count_free(poly, speed, lam, in_band, sylvester_count) -> str:
     """Count an undamped free rotor's band by the inertia of ``K - omega^2 M``.
 
@@ -442,9 +451,7 @@ def _count_free(poly, speed, lam, in_band, sylvester_count) -> str:
     ``omega`` is put in the first gap of the solved frequencies at or above the band.
     """
     freq = np.abs(lam)
-    top = max(int(np.sum(in_band)), 1)
-    cut = next((j for j in range(top, freq.size)
-                if freq[j] - freq[j - 1] > _GAP * freq[j]), None)
+    cut = _first_gap(freq, in_band)
     if cut is None:
         return "not counted"
     omega = 0.5 * (freq[cut - 1] + freq[cut])
