@@ -181,6 +181,28 @@ def test_free_free_rotor_band_sweep_is_the_dense_sweep(recwarn):
     assert not [w for w in recwarn if "ambiguous" in str(w.message)]
 
 
+def test_long_free_shaft_at_rest_keeps_every_flexible_mode_in_the_band():
+    """A free-free shaft of 121 stations at rest: the translations' and tilts' Jordan
+    partners (no damper or gyroscopic term touches them at rest) split off zero by round-off
+    to about sqrt(eps) of the eigenvalue scale, past the zero threshold; the band then took
+    one of them for a mode and dropped a member of the first bending pair (five zeros and
+    30.45 Hz once, where the dense solve has four and the pair). Deflated with the rigid
+    states, the band's 12 modes are the dense ones."""
+    shaft = BeamShaft(positions_m=list(np.linspace(0.0, 3.0, 121)), outer_diameter_m=0.1,
+                      inner_diameter_m=0.0, youngs_modulus_pa=2.1e11,
+                      shear_modulus_pa=8.1e10, density_kg_m3=7850.0)
+    rotor = Rotor(shaft=shaft, bearings=[],
+                  disks=[RigidDisk(0, 50.0, 2.0, 1.0), RigidDisk(120, 80.0, 3.0, 1.6)])
+    speeds = np.array([0.0])  # at rest: spinning, the tilts' partners leave zero anyway
+    got = campbell(rotor, speeds, n_modes=12, solver="band").frequency_hz
+    want = campbell(rotor, speeds, solver="dense").frequency_hz
+    for row, full in zip(got, want, strict=True):
+        mine, dense = np.sort(row[np.isfinite(row)])[:12], np.sort(full)[:12]
+        assert np.array_equal(mine == 0, dense == 0)
+        flexible = dense > 0
+        np.testing.assert_allclose(mine[flexible], dense[flexible], rtol=TOL, atol=0)
+
+
 def test_count_methods_say_which_speeds_were_counted():
     conservative = campbell(stages_rotor(False), SPEEDS, n_modes=N_MODES, solver="band")
     assert set(conservative.count_method) == {"Sylvester inertia"}

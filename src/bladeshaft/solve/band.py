@@ -171,10 +171,26 @@ class BandSolution:
                "iterations", "count_method")
 
 
+def _untouched(damping, rigid: np.ndarray) -> np.ndarray:
+    """(r,) mask of the rigid-body modes ``N_i`` no damping or gyroscopic term touches.
+
+    ``C N_i = 0`` and ``C^T N_i = 0`` to 1e-12 of ``C``'s largest entry (exactly, for the
+    terms that act on relative motion or on other coordinates).
+    """
+    c = sp.csr_array(damping)
+    scale = max(float(abs(c).max()) if c.nnz else 0.0, 1e-300)
+    out = np.zeros(rigid.shape[1], dtype=bool)
+    for i in range(rigid.shape[1]):
+        size = 1e-12 * scale * float(np.abs(rigid[:, i]).sum())
+        out[i] = (np.abs(c @ rigid[:, i]).max(initial=0.0) <= size
+                  and np.abs(c.T @ rigid[:, i]).max(initial=0.0) <= size)
+    return out
+
+
 class _Speed:
     """The shift-inverted operator of one speed and its Rayleigh-Ritz iteration."""
 
-    def __init__(self, mass, damping, stiffness, sigma, gamma, rigid, zero_scale=1e-9):
+    def __init__(self, mass, damping, stiffness, sigma, gamma, rigid):
         self.m, self.c, self.k = mass, damping, stiffness
         self.n = mass.shape[0]
         self.sigma, self.gamma = sigma, gamma
@@ -186,12 +202,24 @@ class _Speed:
             raise _Singular from None
         # the right-hand side of the solve in one product: M w + (C + sigma M) u
         self.rhs = sp.csr_array(sp.hstack([damping + sigma * mass, gamma * mass]))
-        # the rigid states (N, 0), deflated: an orthonormal basis of them in scaled states
+        # the rigid states (N, 0), deflated: an orthonormal basis of them in scaled states;
+        # and the Jordan partners (0, N_u) of the rigid-body modes that no damper or
+        # gyroscopic term touches (C N_u = 0, C^T N_u = 0: A (0, N_u) = (N_u, 0), so both
+        # span an invariant subspace): left in, such a partner stays at zero only to
+        # sqrt(eps) of the eigenvalue scale, and on a long free shaft at rest that is past
+        # the zero threshold, so it took the place of a flexible mode in the band
         self.rigid = None
+        self.untouched = None
+        self.deflated_partners = 0
         self.zero = 0.0
         if rigid is not None and rigid.shape[1]:
-            self.rigid = np.vstack([rigid, np.zeros_like(rigid)])
-            self.zero = zero_scale * gamma
+            untouched = rigid[:, _untouched(damping, rigid)]
+            self.rigid = np.block([[rigid, np.zeros_like(untouched)],
+                                   [np.zeros_like(rigid), untouched]])
+            self.zero = 1e-9 * gamma
+            if untouched.shape[1]:
+                self.untouched = untouched
+                self.deflated_partners = untouched.shape[1]
 
     def apply(self, z: np.ndarray) -> np.ndarray:
         """``D^-1 (A - sigma)^-1 D z`` of a block, scaled states ``z = [x; x' / gamma]``."""
@@ -213,10 +241,17 @@ class _Speed:
         n = self.n
         v_pos, v_vel = x, self.gamma * states[n:]
         av_pos = v_vel
-        s = self.rigid[:n]
+        s = self.rigid[:n, :self.rigid.shape[1] - self.deflated_partners]
         safe = np.where(lam == 0, 1.0, lam)
         a = s.T @ (av_pos - lam * v_pos) / safe
-        return x + s @ a
+        x = x + s @ a
+        if self.untouched is not None:
+            # a mode off zero carries no momentum of an untouched rigid-body mode:
+            # N_u^T Q(l) x = l^2 N_u^T M x = 0 (N_u^T K = 0, N_u^T C = 0)
+            nu = self.untouched
+            mn = self.m @ nu
+            x = x - nu @ np.linalg.solve(nu.T @ mn, mn.T @ x)
+        return x
 
     def residuals(self, lam, x) -> np.ndarray:
         return backward_error(self.m, self.c, self.k, lam, x, self.norms)
@@ -283,14 +318,6 @@ def _real_block(states: np.ndarray) -> np.ndarray:
     return np.hstack([states.real, states.imag])
 
 
-_JORDAN_ZERO = 1e-7
-"""With ``zero_modes = "rigid"`` (the torsional/axial family), a root within this times
-the eigenvalue scale ``gamma`` of zero is a rigid-body mode's Jordan partner, dropped: a
-double root at zero that no damper touches splits by round-off as ``sqrt(eps) gamma``
-(1.5e-8 gamma; measured 1.2e-9 gamma on a 61-station free train, past the lateral
-family's 1e-9). The lateral family keeps 1e-9 (its results unchanged)."""
-
-
 def _pick(lam: np.ndarray, states: np.ndarray, count: int, zero: float):
     """The ``count`` Ritz pairs of smallest ``|lambda|`` with ``Im >= 0``, and the zeros.
 
@@ -339,7 +366,8 @@ def _arpack(speed: _Speed, count: int, v0=None, wide: bool = False):
         nu, vec = exc.eigenvalues, exc.eigenvectors
     with np.errstate(divide="ignore"):
         lam = speed.sigma + 1.0 / nu
-    return _pick(lam, vec, count, speed.zero)
+    lam, vec, near_zero = _pick(lam, vec, count, speed.zero)
+    return lam, vec, near_zero + speed.deflated_partners  # the deflated partners are at zero
 
 
 def _normalize(x: np.ndarray, mass) -> np.ndarray:
@@ -491,8 +519,7 @@ def _sweep(poly, speeds, count, band, n_modes, max_frequency_hz, rigid, dense_ma
             for attempt in range(4):
                 sigma = -gamma * 1e-6 * (1.0 + attempt)  # a shift off every eigenvalue
                 try:
-                    speed = _Speed(m, c, k, sigma, gamma, rigid,
-                                   _JORDAN_ZERO if every_rigid else 1e-9)
+                    speed = _Speed(m, c, k, sigma, gamma, rigid)
                 except _Singular:
                     continue
                 # a retry starts afresh: the previous speed's modes may miss the one lost
