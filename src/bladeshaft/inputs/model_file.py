@@ -1504,6 +1504,19 @@ def _response(table: dict, rotor: Rotor, analysis: Analysis) -> ResponseSpec:
     )
 
 
+def _frf_grid(table: dict) -> tuple[np.ndarray, np.ndarray]:
+    """``[frf]``'s speeds [rad/s] and frequencies [Hz], each >= 0, their product bounded."""
+    speeds = _speeds(table, "frf")
+    freqs = _values(_required(table, "frequencies_hz", "frf"), "frf.frequencies_hz", log=False)
+    for name, values in (("frf.speeds_rad_s", speeds), ("frf.frequencies_hz", freqs)):
+        if np.any(values < 0):
+            raise ModelError(f"{name} must be >= 0")
+    if speeds.size * freqs.size > MAX_SWEEP_POINTS:
+        raise ModelError(f"[frf] asks for {speeds.size} x {freqs.size} solves; at most "
+                         f"{MAX_SWEEP_POINTS} (bladeshaft.limits.MAX_SWEEP_POINTS)")
+    return speeds, freqs
+
+
 def _frf(table: dict, rotor: Rotor, response: ResponseSpec | None) -> FrfSpec:
     """``[frf]``: receptances per unit load at one station, at fixed speeds."""
     if "input_station" in table:
@@ -1513,14 +1526,7 @@ def _frf(table: dict, rotor: Rotor, response: ResponseSpec | None) -> FrfSpec:
         station = 0
     else:
         raise ModelError("frf.input_station is required (a 0-based station index)")
-    speeds = _speeds(table, "frf")
-    freqs = _values(_required(table, "frequencies_hz", "frf"), "frf.frequencies_hz", log=False)
-    for name, values in (("frf.speeds_rad_s", speeds), ("frf.frequencies_hz", freqs)):
-        if np.any(values < 0):
-            raise ModelError(f"{name} must be >= 0")
-    if speeds.size * freqs.size > MAX_SWEEP_POINTS:
-        raise ModelError(f"[frf] asks for {speeds.size} x {freqs.size} solves; at most "
-                         f"{MAX_SWEEP_POINTS} (bladeshaft.limits.MAX_SWEEP_POINTS)")
+    speeds, freqs = _frf_grid(table)
     default = response.stations if response is not None else tuple(range(rotor.n_stations))
     return FrfSpec(
         speeds_rad_s=speeds, frequencies_hz=freqs, input_station=station,
@@ -1868,14 +1874,7 @@ def _coupled_frf(table, coupled) -> SpoolFrfSpec:
     if station in rotor.clamped_stations:
         raise ModelError(f"frf.input_station {station} of shaft {shaft!r} is clamped; the "
                          "clamp carries the load")
-    speeds = _speeds(table, "frf")
-    freqs = _values(_required(table, "frequencies_hz", "frf"), "frf.frequencies_hz", log=False)
-    for name, values in (("frf.speeds_rad_s", speeds), ("frf.frequencies_hz", freqs)):
-        if np.any(values < 0):
-            raise ModelError(f"{name} must be >= 0")
-    if speeds.size * freqs.size > MAX_SWEEP_POINTS:
-        raise ModelError(f"[frf] asks for {speeds.size} x {freqs.size} solves; at most "
-                         f"{MAX_SWEEP_POINTS} (bladeshaft.limits.MAX_SWEEP_POINTS)")
+    speeds, freqs = _frf_grid(table)
     if "output_shaft" in table and "stations" not in table:
         raise ModelError("frf.output_shaft names the shaft of frf.stations: give the "
                          "stations too (without them the outputs are every station of "

@@ -216,6 +216,21 @@ def _display_factor(displacement: np.ndarray, size: float) -> complex:
     return scale * np.exp(1j * phase)
 
 
+def _mode_info(sweep, k: int, j: int, mode: int, factor: complex):
+    """``(frequency_hz, label, info, stem)`` of curve ``j`` at speed ``k``.
+
+    ``info``: the mode's numbers written beside its shape; ``stem``: its files' names.
+    """
+    frequency = float(sweep.frequency_hz[k, j])
+    label = str(sweep.label[k, j])
+    info = {"mode": mode, "speed_rad_s": sweep.speed_rad_s[k],
+            "frequency_hz": frequency, "growth_rate_1_s": sweep.growth_rate_1_s[k, j],
+            "forward_fraction": sweep.forward_fraction[k, j],
+            "amplitude_scale": abs(factor), "phase_rad": np.angle(factor)}
+    stem = f"{float(sweep.speed_rad_s[k]):g}rad_s_mode{mode:02d}_{_slug(label)}"
+    return frequency, label, info, stem
+
+
 def _slug(label: str) -> str:
     return re.sub(r"[^A-Za-z0-9]+", "_", label).strip("_")
 
@@ -332,13 +347,7 @@ def write_mode_shapes(out_dir: str | Path, result: AnalysisResult, *,
                                                  np.arange(1, n_line)], axis=1))]
             part = [np.zeros(len(mesh.cells), dtype=np.int32),
                     np.ones(n_line - 1, dtype=np.int32)]
-            frequency = float(sweep.frequency_hz[k, j])
-            label = str(sweep.label[k, j])
-            info = {"mode": mode, "speed_rad_s": sweep.speed_rad_s[k],
-                    "frequency_hz": frequency, "growth_rate_1_s": sweep.growth_rate_1_s[k, j],
-                    "forward_fraction": sweep.forward_fraction[k, j],
-                    "amplitude_scale": abs(factor), "phase_rad": np.angle(factor)}
-            stem = f"{float(sweep.speed_rad_s[k]):g}rad_s_mode{mode:02d}_{_slug(label)}"
+            frequency, label, info, stem = _mode_info(sweep, k, j, mode, factor)
             index = np.concatenate([mesh.point_index, np.full(n_line, -1)]).astype(np.int64)
             complex_mode = meshio.Mesh(
                 points, cells,
@@ -435,13 +444,7 @@ def _write_spool_mode_shapes(out_dir: Path, result: AnalysisResult, progress) ->
             cell_data = {"part": [np.ones(len(cell_shaft), dtype=np.int32)],
                          "shaft_index": [cell_shaft]}
             j = mode - 1
-            frequency = float(sweep.frequency_hz[k, j])
-            label = str(sweep.label[k, j])
-            info = {"mode": mode, "speed_rad_s": sweep.speed_rad_s[k],
-                    "frequency_hz": frequency, "growth_rate_1_s": sweep.growth_rate_1_s[k, j],
-                    "forward_fraction": sweep.forward_fraction[k, j],
-                    "amplitude_scale": abs(factor), "phase_rad": np.angle(factor)}
-            stem = f"{float(sweep.speed_rad_s[k]):g}rad_s_mode{mode:02d}_{_slug(label)}"
+            frequency, label, info, stem = _mode_info(sweep, k, j, mode, factor)
             complex_mode = meshio.Mesh(
                 points, mesh_cells,
                 point_data={"displacement": amplitude.real, "displacement_real": amplitude.real,

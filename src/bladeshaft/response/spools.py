@@ -30,7 +30,7 @@ from ..model.scales import checks_scales
 from ..model.spools import SPOOL_SEPARATOR, CoupledRotor
 from .blades import BladeResponse, DiskProbe, blade_results
 from .excitations import Excitation, Unbalance
-from .steady_state import orbit_axes
+from .steady_state import _speeds, orbit_axes
 from .system import RESIDUAL_BOUND
 
 __all__ = ["SpoolFrequencyResponse", "SpoolHarmonicResponse", "SpoolUnbalanceResponse",
@@ -175,10 +175,7 @@ def spool_unbalance_response(
     if not isinstance(unbalances, Mapping) or not unbalances:
         raise ModelError("unbalances must map spool names to their unbalances, e.g. "
                          "{'lp': [Unbalance(1e-4, station=2)]}")
-    speeds = np.atleast_1d(np.array(as_array(speeds_rad_s, name="speeds_rad_s",
-                                             nonnegative=True), dtype=float))
-    if speeds.ndim != 1 or speeds.size == 0:
-        raise ModelError("speeds_rad_s must be a non-empty list of speeds")
+    speeds = _speeds(speeds_rad_s)
     poly = coupled_coefficients(coupled, condense=False, **assembly_options)
     check_sweep(speeds.size, poly.n_dof, name="response speeds_rad_s")
     names = poly.all_coordinates if poly.expansion is not None else poly.coordinates
@@ -289,10 +286,7 @@ def spool_harmonic_response(
         raise ModelError("excitation must be Excitation.harmonic(...) loads (unbalances: "
                          "spool_unbalance_response)")
     spool = coupled.spool(shaft)  # names the spools when there is none such
-    speeds = np.atleast_1d(np.array(as_array(speeds_rad_s, name="speeds_rad_s",
-                                             nonnegative=True), dtype=float))
-    if speeds.ndim != 1 or speeds.size == 0:
-        raise ModelError("speeds_rad_s must be a non-empty list of speeds")
+    speeds = _speeds(speeds_rad_s)
     poly = coupled_coefficients(coupled, condense=False, **assembly_options)
     check_sweep(speeds.size, poly.n_dof, name="response speeds_rad_s")
     names = poly.all_coordinates if poly.expansion is not None else poly.coordinates

@@ -40,12 +40,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_array, as_bool, as_float, as_int, readonly
+from .._validate import as_bool, as_float, as_int, readonly
 from ..errors import ModelError, SolverError
 from ..limits import MAX_ENGINE_ORDER, check_sweep
 from ..model import MountedDisk, Rotor
 from ..solve import single_threaded_blas
 from .blades import ellipse_peak
+from .steady_state import _speeds
 from .system import RESIDUAL_BOUND
 
 __all__ = ["TORSIONAL_AXIAL_LOAD_DIRECTIONS", "NodalDiameterZeroBlades", "TorsionalAxialLoad",
@@ -410,10 +411,7 @@ def torsional_axial_response(rotor: Rotor, loads: Sequence[TorsionalAxialLoad] |
     if not isinstance(rotor, Rotor):
         raise ModelError(f"rotor must be a Rotor; got {type(rotor).__name__}")
     loads = _check_loads(loads, rotor)
-    speeds = np.atleast_1d(np.array(as_array(speeds_rad_s, name="speeds_rad_s",
-                                             nonnegative=True), dtype=float))
-    if speeds.ndim != 1 or speeds.size == 0:
-        raise ModelError("speeds_rad_s must be a non-empty list of speeds")
+    speeds = _speeds(speeds_rad_s)
     coriolis, stiffening = (as_bool(coriolis, name="coriolis"),
                             as_bool(stiffening, name="stiffening"))
     omega = loads[0].frequency_rad_s(speeds)
