@@ -1104,17 +1104,15 @@ def torsional_axial_band(analysis) -> dict:
     steepest engine order at the top speed or the highest fixed frequency (the modes a
     line can cross), else the default number of modes.
     """
-    from .inputs.model_file import DEFAULT_BAND_MARGIN, DEFAULT_BAND_MODES
+    from .inputs.model_file import DEFAULT_BAND_MARGIN
 
-    if analysis.n_modes is not None:
-        return {"n_modes": analysis.n_modes}
-    if analysis.max_frequency_hz is not None:
-        return {"max_frequency_hz": analysis.max_frequency_hz}
-    top_hz = max([analysis.top_order * float(np.max(analysis.speeds_rad_s)) / (2 * np.pi),
-                  *getattr(analysis, "fixed_frequencies_hz", ())])
-    if top_hz > 0:
-        return {"max_frequency_hz": DEFAULT_BAND_MARGIN * top_hz}
-    return {"n_modes": DEFAULT_BAND_MODES}
+    band = analysis._band()  # the lateral family's rule: the engine orders at the top speed
+    fixed = tuple(getattr(analysis, "fixed_frequencies_hz", ()))
+    if analysis.n_modes is None and analysis.max_frequency_hz is None and fixed:
+        top_hz = DEFAULT_BAND_MARGIN * max(fixed)
+        if band.get("max_frequency_hz", 0.0) < top_hz:
+            band = {"max_frequency_hz": top_hz}
+    return band
 
 
 def torsional_axial_step(spec, *, progress: StepProgress | None = None

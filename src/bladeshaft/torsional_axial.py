@@ -33,7 +33,7 @@ and torsional motions feel no gyroscopic or centrifugal term at this order.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -515,18 +515,16 @@ class TorsionalAxialSweep:
             out.append(str(next(v for v in column if counts[values == v][0] == best)))
         return out
 
+    def columns(self, index) -> TorsionalAxialSweep:
+        """The sweep with only the curves ``index`` (a slice or columns), in that order."""
+        return replace(self, **{name: getattr(self, name)[..., index] for name in _PER_CURVE
+                                if getattr(self, name) is not None})
+
     def lowest(self, n_modes: int | None) -> TorsionalAxialSweep:
         """The first ``n_modes`` curves (all when ``None``)."""
         if n_modes is None or n_modes >= self.n_modes:
             return self
-        k = slice(0, n_modes)
-        tolerance = (None if self.growth_rate_tolerance_1_s is None
-                     else self.growth_rate_tolerance_1_s[:, k])
-        return TorsionalAxialSweep(self.speed_rad_s, self.frequency_hz[:, k],
-                                   self.growth_rate_1_s[:, k], self.vectors[:, :, k],
-                                   self.coordinates, self.mass, self.groups,
-                                   self.shares[:, :, k], self.residual[:, k], tolerance,
-                                   self.count_method)
+        return self.columns(slice(0, n_modes))
 
     def restricted(self, inside: np.ndarray) -> TorsionalAxialSweep:
         """The sweep with only the points ``inside`` (K, n) of each curve (others NaN).
@@ -536,21 +534,17 @@ class TorsionalAxialSweep:
         """
         inside = np.asarray(inside, dtype=bool) & np.isfinite(self.frequency_hz)
         cols = np.flatnonzero(inside.any(axis=0))
-        inside = inside[:, cols]
+        kept, inside = self.columns(cols), inside[:, cols]
+        masked = {name: np.where(inside[:, None, :] if name == "shares" else inside,
+                                 getattr(kept, name), np.nan)
+                  for name in _PER_CURVE if name != "vectors"
+                  and getattr(kept, name) is not None}
+        return replace(kept, **masked)
 
-        def keep(a):
-            return np.where(inside, a[:, cols], np.nan)
 
-        return TorsionalAxialSweep(self.speed_rad_s.copy(), keep(self.frequency_hz),
-                                   keep(self.growth_rate_1_s), self.vectors[:, :, cols].copy(),
-                                   self.coordinates, self.mass, self.groups,
-                                   np.where(inside[:, None, :], self.shares[:, :, cols],
-                                            np.nan),
-                                   keep(self.residual),
-                                   (None if self.growth_rate_tolerance_1_s is None
-                                    else keep(self.growth_rate_tolerance_1_s)),
-                                   self.count_method)
-
+_PER_CURVE = ("frequency_hz", "growth_rate_1_s", "vectors", "shares", "residual",
+              "growth_rate_tolerance_1_s")
+"""The :class:`TorsionalAxialSweep` arrays with one entry per curve on their last axis."""
 
 TORSIONAL_AXIAL_SOLVERS = ("dense", "band")
 """The solvers of :func:`torsional_axial_campbell`: every mode densely, or the band
@@ -682,16 +676,7 @@ def _dense_order(sweep: TorsionalAxialSweep) -> TorsionalAxialSweep:
     cols = np.arange(freq.shape[1])
     f0, g0 = freq[entry, cols], growth[entry, cols]
     order = np.lexsort((cols, np.where(f0 == 0.0, -g0, 0.0), f0, entry))
-
-    def take(a):
-        return a[..., order]
-
-    return TorsionalAxialSweep(sweep.speed_rad_s, take(freq), take(growth),
-                               take(sweep.vectors), sweep.coordinates, sweep.mass,
-                               sweep.groups, take(sweep.shares), take(sweep.residual),
-                               (None if sweep.growth_rate_tolerance_1_s is None
-                                else take(sweep.growth_rate_tolerance_1_s)),
-                               sweep.count_method)
+    return sweep.columns(order)
 
 
 # -- crossings with engine-order and fixed-frequency lines ----------------------------------
